@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern finite-time guidance and attitude tracking controller on TSE(3) (seed 001, second talk)" guid="{46e44dde-62de-d450-ca47-b18610c4f7b9}" description="Prabhakaran, Sanyal, Warier (seed 001, second talk) in NED with thrust along -b3: finite-time translational law (eq. 5-6), desired attitude from the thrust direction (eq. 7-8), finite-time attitude tracking on TSO(3) (eq. 9-10); thrust, body moment and rotor-speed commands." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern finite-time guidance and attitude tracking controller on TSE(3) (seed 001, second talk)" guid="{1bbfd38f-edf2-8010-c8e3-41d967702925}" description="Prabhakaran, Sanyal, Warier (seed 001, second talk) in NED with thrust along -b3: finite-time translational law (eq. 5-6), desired attitude from the thrust direction (eq. 7-8), finite-time attitude tracking on TSO(3) (eq. 9-10); thrust, body moment and rotor-speed commands." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="finite_time" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -61,37 +61,37 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="m" valueReference="0" description="Vehicle mass used by the law (default: seed 001)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="0" description="Vehicle mass used by the law (default: Lee et al. 2010 quadrotor, seeds 001 and 004)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-9" start="4.34"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="1" description="Gravitational acceleration along +e3 (down) used by the law" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,1]" valueReference="2" description="Inertia tensor used by the law, body frame, element (1,1) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,1]" valueReference="2" description="Inertia tensor used by the law, body frame, element (1,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.082"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,2]" valueReference="3" description="Inertia tensor used by the law, body frame, element (1,2) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,2]" valueReference="3" description="Inertia tensor used by the law, body frame, element (1,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,3]" valueReference="4" description="Inertia tensor used by the law, body frame, element (1,3) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,3]" valueReference="4" description="Inertia tensor used by the law, body frame, element (1,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,1]" valueReference="5" description="Inertia tensor used by the law, body frame, element (2,1) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,1]" valueReference="5" description="Inertia tensor used by the law, body frame, element (2,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,2]" valueReference="6" description="Inertia tensor used by the law, body frame, element (2,2) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,2]" valueReference="6" description="Inertia tensor used by the law, body frame, element (2,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0845"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,3]" valueReference="7" description="Inertia tensor used by the law, body frame, element (2,3) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,3]" valueReference="7" description="Inertia tensor used by the law, body frame, element (2,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,1]" valueReference="8" description="Inertia tensor used by the law, body frame, element (3,1) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,1]" valueReference="8" description="Inertia tensor used by the law, body frame, element (3,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,2]" valueReference="9" description="Inertia tensor used by the law, body frame, element (3,2) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,2]" valueReference="9" description="Inertia tensor used by the law, body frame, element (3,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,3]" valueReference="10" description="Inertia tensor used by the law, body frame, element (3,3) (default: seed 001); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,3]" valueReference="10" description="Inertia tensor used by the law, body frame, element (3,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.1377"/>
     </ScalarVariable>
     <ScalarVariable name="k" valueReference="11" description="Translational gain k &gt; 0 of eq. (6) (unitless as printed)" causality="parameter" variability="tunable" initial="exact">
@@ -259,13 +259,13 @@
     <ScalarVariable name="rotor_spin[8]" valueReference="9" description="Custom frame: spin sign of rotor 8 (+1: reaction torque about +b3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Measured position b, NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Measured position (centre of mass), NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Measured position b, NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Measured position (centre of mass), NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[3]" valueReference="102" description="Measured position b, NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="102" description="Measured position (centre of mass), NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v[1]" valueReference="103" description="Measured velocity, NED, north (world x)" causality="input" variability="continuous">
@@ -277,94 +277,94 @@
     <ScalarVariable name="v[3]" valueReference="105" description="Measured velocity, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body, element (1,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body (NED from FRD), element (1,1)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body, element (1,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body (NED from FRD), element (1,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body, element (1,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body (NED from FRD), element (1,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body, element (2,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body (NED from FRD), element (2,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body, element (2,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body (NED from FRD), element (2,2)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body, element (2,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body (NED from FRD), element (2,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body, element (3,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body (NED from FRD), element (3,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body, element (3,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body (NED from FRD), element (3,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body, element (3,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body (NED from FRD), element (3,3)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity Omega, body frame, forward (body x)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame FRD, forward (body x)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity Omega, body frame, right (body y)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity, body frame FRD, right (body y)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity Omega, body frame, down (body z)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity, body frame FRD, down (body z)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[1]" valueReference="118" description="Desired position b_d, NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[1]" valueReference="118" description="Desired position, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[2]" valueReference="119" description="Desired position b_d, NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[2]" valueReference="119" description="Desired position, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[3]" valueReference="120" description="Desired position b_d, NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[3]" valueReference="120" description="Desired position, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_d[1]" valueReference="121" description="Desired velocity v_d, NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="v_d[1]" valueReference="121" description="Desired velocity, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_d[2]" valueReference="122" description="Desired velocity v_d, NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="v_d[2]" valueReference="122" description="Desired velocity, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v_d[3]" valueReference="123" description="Desired velocity v_d, NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="v_d[3]" valueReference="123" description="Desired velocity, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_d[1]" valueReference="124" description="Desired acceleration v_d', NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="a_d[1]" valueReference="124" description="Desired acceleration, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_d[2]" valueReference="125" description="Desired acceleration v_d', NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="a_d[2]" valueReference="125" description="Desired acceleration, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_d[3]" valueReference="126" description="Desired acceleration v_d', NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="a_d[3]" valueReference="126" description="Desired acceleration, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="j_d[1]" valueReference="127" description="Desired jerk v_d'', NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="j_d[1]" valueReference="127" description="Desired jerk, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m/s3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="j_d[2]" valueReference="128" description="Desired jerk v_d'', NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="j_d[2]" valueReference="128" description="Desired jerk, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m/s3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="j_d[3]" valueReference="129" description="Desired jerk v_d'', NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="j_d[3]" valueReference="129" description="Desired jerk, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="s_d[1]" valueReference="130" description="Desired snap v_d''' (not eq. 8's transverse vector), NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="s_d[1]" valueReference="130" description="Desired snap, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m/s4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="s_d[2]" valueReference="131" description="Desired snap v_d''' (not eq. 8's transverse vector), NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="s_d[2]" valueReference="131" description="Desired snap, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m/s4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="s_d[3]" valueReference="132" description="Desired snap v_d''' (not eq. 8's transverse vector), NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="s_d[3]" valueReference="132" description="Desired snap, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="b1d[1]" valueReference="133" description="Desired heading direction (used with heading = 1), NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="b1d[1]" valueReference="133" description="Desired heading direction (need not be unit or horizontal), NED, north (world x)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="b1d[2]" valueReference="134" description="Desired heading direction (used with heading = 1), NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="b1d[2]" valueReference="134" description="Desired heading direction (need not be unit or horizontal), NED, east (world y)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="b1d[3]" valueReference="135" description="Desired heading direction (used with heading = 1), NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="b1d[3]" valueReference="135" description="Desired heading direction (need not be unit or horizontal), NED, down (world z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <ScalarVariable name="b1d_dot[1]" valueReference="136" description="Time derivative of b1d, NED, north (world x)" causality="input" variability="continuous">

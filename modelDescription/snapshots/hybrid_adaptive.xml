@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern tuning-function adaptive hybrid position and heading tracking controller" guid="{ca09428a-1cc7-b1bb-47ff-2e254ae6f14e}" description="Basso, Schmidt-Didlaukies, Pettersen (seed 002): globally asymptotically stable position and heading tracking for multirotors with unknown constant force and torque disturbances; saturated translational law, projection-based estimates, heading-based desired rotation, quaternion hysteresis switching and tuning-function backstepping, exact derivatives by forward-mode automatic differentiation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern tuning-function adaptive hybrid position and heading tracking controller" guid="{e729390c-0e65-d3a8-bf53-cb0c90435b7b}" description="Basso, Schmidt-Didlaukies, Pettersen (seed 002): globally asymptotically stable position and heading tracking for multirotors with unknown constant force and torque disturbances; saturated translational law, projection-based estimates, heading-based desired rotation, quaternion hysteresis switching and tuning-function backstepping, exact derivatives by forward-mode automatic differentiation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="hybrid_adaptive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -232,49 +232,49 @@
     <ScalarVariable name="q0" valueReference="0" description="Initial logic variable q in {-1, 1} (the jump rule is applied at initialization)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Measured position, world frame NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Measured position (centre of mass), NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Measured position, world frame NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Measured position (centre of mass), NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[3]" valueReference="102" description="Measured position, world frame NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="102" description="Measured position (centre of mass), NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v[1]" valueReference="103" description="Measured velocity, world frame NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="v[1]" valueReference="103" description="Measured velocity, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v[2]" valueReference="104" description="Measured velocity, world frame NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="v[2]" valueReference="104" description="Measured velocity, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v[3]" valueReference="105" description="Measured velocity, world frame NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="v[3]" valueReference="105" description="Measured velocity, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude (world from body, FRD body), row 1 column 1" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body (NED from FRD), element (1,1)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude (world from body, FRD body), row 1 column 2" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body (NED from FRD), element (1,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude (world from body, FRD body), row 1 column 3" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body (NED from FRD), element (1,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude (world from body, FRD body), row 2 column 1" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body (NED from FRD), element (2,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude (world from body, FRD body), row 2 column 2" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body (NED from FRD), element (2,2)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude (world from body, FRD body), row 2 column 3" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body (NED from FRD), element (2,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude (world from body, FRD body), row 3 column 1" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body (NED from FRD), element (3,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude (world from body, FRD body), row 3 column 2" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body (NED from FRD), element (3,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude (world from body, FRD body), row 3 column 3" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body (NED from FRD), element (3,3)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
     <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame FRD, forward (body x)" causality="input" variability="continuous">
@@ -331,13 +331,13 @@
     <ScalarVariable name="s_d[3]" valueReference="132" description="Desired snap, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_d" valueReference="133" description="Desired heading psi_d (nu_d = (cos, sin), from north towards east)" causality="input" variability="continuous">
+    <ScalarVariable name="psi_d" valueReference="133" description="Desired yaw (ZYX, from north towards east)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_d_dot" valueReference="134" description="Desired heading rate" causality="input" variability="continuous">
+    <ScalarVariable name="psi_d_dot" valueReference="134" description="Desired yaw rate" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_d_ddot" valueReference="135" description="Desired heading acceleration" causality="input" variability="continuous">
+    <ScalarVariable name="psi_d_ddot" valueReference="135" description="Desired yaw acceleration" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="f" valueReference="200" description="Thrust f = |u| along -body z (eq. 32)" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern passivity-based RPY controller with wrench compensation" guid="{95ac4a24-b8e6-fd43-7683-eb581d3e2184}" description="Passivity-based controller of seed 004 for a quadrotor in NED (thrust along -b3): PD outer position loop compensating the estimated external force, thrust and desired roll/pitch by flatness, second-order differentiator, passivity-based inner loop on the RPY model (reference rates eta_r, sliding variable v_eta) compensating the estimated external torque; rotor-speed commands through the inverse allocation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern passivity-based RPY controller with wrench compensation" guid="{4c4bc825-bc0c-03a9-ffa6-d71751c7b22c}" description="Passivity-based controller of seed 004 for a quadrotor in NED (thrust along -b3): PD outer position loop compensating the estimated external force, thrust and desired roll/pitch by flatness, second-order differentiator, passivity-based inner loop on the RPY model (reference rates eta_r, sliding variable v_eta) compensating the estimated external torque; rotor-speed commands through the inverse allocation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="passivity" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -64,37 +64,37 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="m" valueReference="0" description="Vehicle mass used by the law (default: Lee et al. 2010 quadrotor, seed 001)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="0" description="Vehicle mass used by the law (default: Lee et al. 2010 quadrotor, seeds 001 and 004)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-9" start="4.34"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="1" description="Gravitational acceleration along +e3 (down) used by the law" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,1]" valueReference="2" description="Inertia tensor used by the law, body frame, element (1,1); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,1]" valueReference="2" description="Inertia tensor used by the law, body frame, element (1,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.082"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,2]" valueReference="3" description="Inertia tensor used by the law, body frame, element (1,2); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,2]" valueReference="3" description="Inertia tensor used by the law, body frame, element (1,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[1,3]" valueReference="4" description="Inertia tensor used by the law, body frame, element (1,3); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[1,3]" valueReference="4" description="Inertia tensor used by the law, body frame, element (1,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,1]" valueReference="5" description="Inertia tensor used by the law, body frame, element (2,1); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,1]" valueReference="5" description="Inertia tensor used by the law, body frame, element (2,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,2]" valueReference="6" description="Inertia tensor used by the law, body frame, element (2,2); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,2]" valueReference="6" description="Inertia tensor used by the law, body frame, element (2,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0845"/>
     </ScalarVariable>
-    <ScalarVariable name="J[2,3]" valueReference="7" description="Inertia tensor used by the law, body frame, element (2,3); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[2,3]" valueReference="7" description="Inertia tensor used by the law, body frame, element (2,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,1]" valueReference="8" description="Inertia tensor used by the law, body frame, element (3,1); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,1]" valueReference="8" description="Inertia tensor used by the law, body frame, element (3,1) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,2]" valueReference="9" description="Inertia tensor used by the law, body frame, element (3,2); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,2]" valueReference="9" description="Inertia tensor used by the law, body frame, element (3,2) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="J[3,3]" valueReference="10" description="Inertia tensor used by the law, body frame, element (3,3); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J[3,3]" valueReference="10" description="Inertia tensor used by the law, body frame, element (3,3) (default: Lee et al. 2010); symmetric positive definite" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.1377"/>
     </ScalarVariable>
     <ScalarVariable name="kp" valueReference="11" description="Position gain of mu_d = a_d - kp e_p - kd e_p' - ki xi (default: outer poles at 2.5 rad/s, damping 0.8)" causality="parameter" variability="tunable" initial="exact">
@@ -175,13 +175,13 @@
     <ScalarVariable name="rotor_spin[8]" valueReference="9" description="Custom frame: spin sign of rotor 8 (+1: reaction torque about +b3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Measured position, NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Measured position (centre of mass), NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Measured position, NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Measured position (centre of mass), NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[3]" valueReference="102" description="Measured position, NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="102" description="Measured position (centre of mass), NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v[1]" valueReference="103" description="Measured velocity, NED, north (world x)" causality="input" variability="continuous">
@@ -193,40 +193,40 @@
     <ScalarVariable name="v[3]" valueReference="105" description="Measured velocity, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body, element (1,1); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body (NED from FRD), element (1,1)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body, element (1,2); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body (NED from FRD), element (1,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body, element (1,3); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body (NED from FRD), element (1,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body, element (2,1); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body (NED from FRD), element (2,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body, element (2,2); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body (NED from FRD), element (2,2)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body, element (2,3); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body (NED from FRD), element (2,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body, element (3,1); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body (NED from FRD), element (3,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body, element (3,2); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body (NED from FRD), element (3,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body, element (3,3); the law uses its ZYX Euler angles" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body (NED from FRD), element (3,3)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame, forward (body x)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame FRD, forward (body x)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity, body frame, right (body y)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity, body frame FRD, right (body y)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity, body frame, down (body z)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity, body frame FRD, down (body z)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_d[1]" valueReference="118" description="Desired position, NED, north (world x)" causality="input" variability="continuous">

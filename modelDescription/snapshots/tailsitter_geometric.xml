@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern geometric tracking controller for thrust-vectored axis-symmetric bodies (tail-sitter)" guid="{71543bc2-d0f9-0e33-3aa1-70c6dec1b3e2}" description="Seed 000 (geometric tracking control of axis-symmetric thrust-vectored rigid bodies on SE(3)) in NED: input decoupling through the Huygens centre of oscillation, reduced attitude on S^2 with transport map and robust term, nested smooth saturations with a bounded positive thrust, axial-spin damping; thrust vector and axial torque commands." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern geometric tracking controller for thrust-vectored axis-symmetric bodies (tail-sitter)" guid="{ff8afa06-b368-cc20-bd93-c75e6750b3ab}" description="Seed 000 (geometric tracking control of axis-symmetric thrust-vectored rigid bodies on SE(3)) in NED: input decoupling through the Huygens centre of oscillation, reduced attitude on S^2 with transport map and robust term, nested smooth saturations with a bounded positive thrust, axial-spin damping; thrust vector and axial torque commands." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tailsitter_geometric" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -139,13 +139,13 @@
     <ScalarVariable name="cancel_gyro" valueReference="0" description="Cancel the gyroscopic coupling (J1 - J2)/J1 Omega3 (Omega2, -Omega1) in f1, f2 (off: it is the disturbance d of eq. 6 handled by the robust term, as in the seed)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Measured position of the centre of mass, NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Measured position (centre of mass), NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Measured position of the centre of mass, NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Measured position (centre of mass), NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[3]" valueReference="102" description="Measured position of the centre of mass, NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p[3]" valueReference="102" description="Measured position (centre of mass), NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v[1]" valueReference="103" description="Measured velocity, NED, north (world x)" causality="input" variability="continuous">
@@ -157,49 +157,49 @@
     <ScalarVariable name="v[3]" valueReference="105" description="Measured velocity, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body, element (1,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,1]" valueReference="106" description="Measured attitude world_from_body (NED from FRD), element (1,1)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body, element (1,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,2]" valueReference="107" description="Measured attitude world_from_body (NED from FRD), element (1,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body, element (1,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[1,3]" valueReference="108" description="Measured attitude world_from_body (NED from FRD), element (1,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body, element (2,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,1]" valueReference="109" description="Measured attitude world_from_body (NED from FRD), element (2,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body, element (2,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,2]" valueReference="110" description="Measured attitude world_from_body (NED from FRD), element (2,2)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body, element (2,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[2,3]" valueReference="111" description="Measured attitude world_from_body (NED from FRD), element (2,3)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body, element (3,1)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,1]" valueReference="112" description="Measured attitude world_from_body (NED from FRD), element (3,1)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body, element (3,2)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,2]" valueReference="113" description="Measured attitude world_from_body (NED from FRD), element (3,2)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body, element (3,3)" causality="input" variability="continuous">
+    <ScalarVariable name="R[3,3]" valueReference="114" description="Measured attitude world_from_body (NED from FRD), element (3,3)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame, forward (body x)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[1]" valueReference="115" description="Measured angular velocity, body frame FRD, forward (body x)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity, body frame, right (body y)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[2]" valueReference="116" description="Measured angular velocity, body frame FRD, right (body y)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity, body frame, down (body z, the symmetry axis)" causality="input" variability="continuous">
+    <ScalarVariable name="omega[3]" valueReference="117" description="Measured angular velocity, body frame FRD, down (body z)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[1]" valueReference="118" description="Desired position (see reference_point), NED, north (world x)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[1]" valueReference="118" description="Desired position, NED, north (world x)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[2]" valueReference="119" description="Desired position (see reference_point), NED, east (world y)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[2]" valueReference="119" description="Desired position, NED, east (world y)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_d[3]" valueReference="120" description="Desired position (see reference_point), NED, down (world z)" causality="input" variability="continuous">
+    <ScalarVariable name="p_d[3]" valueReference="120" description="Desired position, NED, down (world z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[1]" valueReference="121" description="Desired velocity, NED, north (world x)" causality="input" variability="continuous">

@@ -2,7 +2,8 @@
 //! `multirotor` plant and the `reference` trajectory (in process, via their `Model` impls).
 
 use super::*;
-use fmu_export::{Logger, Table, model_description::Causality};
+use fmu_export::local::{ClosedLoop, Local};
+use fmu_export::{Logger, model_description::Causality};
 use law::{Params, Reference, State, control};
 use plant_physics::FramePreset;
 use plant_physics::so3;
@@ -93,16 +94,16 @@ fn hover_gives_exactly_m_g_and_zero_torque() {
     assert_eq!(out.e_a, Vector3::zeros());
     assert_eq!(law::advance_thrust(&k, &x, &d, f, 1e-3), f);
     // through the model, with the default parameters and inputs, after some steps
-    let mut c = Sim::<ExponentialFt>::new(|_| {}, |s| s.set_vec3(vr::P, p.into())).unwrap();
-    c.s.set_vec3(vr::P_D, p.into());
-    for i in 0..100 {
-        c.step(i as f64 * 1e-3, 1e-3);
+    let mut c = Local::<ExponentialFt>::new(|s| s.set_vec3(vr::P, p.into())).unwrap();
+    c.store.set_vec3(vr::P_D, p.into());
+    for _ in 0..100 {
+        c.step(1e-3).unwrap();
     }
     assert_eq!(c.get("f"), 4.34 * 9.81);
-    assert_eq!(c.s.vec3(vr::TAU), [0.0; 3]);
+    assert_eq!(c.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
     for i in 0..4 {
-        assert!((c.s.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
+        assert!((c.store.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
     }
     assert_eq!(c.get("V_rot"), 0.0);
     assert_eq!(c.get("T_settle"), 0.0);
@@ -404,72 +405,6 @@ fn small_thrust_stays_finite() {
 // ---------------------------------------------------------------------------------------
 // the model interface
 
-/// One model with its store and logger.
-struct Sim<M: Model> {
-    m: M,
-    s: Store,
-    table: Table,
-    log: Logger,
-}
-
-impl<M: Model> Sim<M> {
-    /// Start values, `set` applied, then `inputs`, then initialized.
-    fn new(set: impl FnOnce(&mut Store), inputs: impl FnOnce(&mut Store)) -> Result<Self, ModelError> {
-        let table = Table::new(M::variables()).unwrap();
-        let mut s = table.start_store();
-        set(&mut s);
-        inputs(&mut s);
-        let mut m = M::new(&s);
-        let mut log = Logger::new(None, true);
-        m.initialize(
-            &mut s,
-            &mut Ctx {
-                logger: &mut log,
-                resources: None,
-            },
-        )?;
-        Ok(Sim { m, s, table, log })
-    }
-    fn get(&self, name: &str) -> f64 {
-        let v = self.table.by_name(name).unwrap_or_else(|| panic!("no variable {name}"));
-        self.s.real[v.vr as usize]
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        self.m
-            .step(
-                &mut self.s,
-                t,
-                h,
-                &mut Ctx {
-                    logger: &mut self.log,
-                    resources: None,
-                },
-            )
-            .unwrap();
-        self.m.outputs(&mut self.s, t + h);
-    }
-    /// (from vr, to vr) of every Real output here that is a Real input of `to`.
-    fn links<N: Model>(&self, to: &Sim<N>) -> Vec<(usize, usize)> {
-        self.table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.start.kind() == fmu_export::Kind::Real)
-            .filter_map(|v| {
-                to.table
-                    .by_name(&v.name)
-                    .filter(|w| w.causality == Causality::Input)
-                    .map(|w| (v.vr as usize, w.vr as usize))
-            })
-            .collect()
-    }
-}
-
-fn copy<A: Model, B: Model>(from: &Sim<A>, to: &mut Sim<B>, links: &[(usize, usize)]) {
-    for &(a, b) in links {
-        to.s.real[b] = from.s.real[a];
-    }
-}
-
 fn set_generic_inputs(s: &mut Store) {
     let d = helix(0.4);
     for (k, base) in [vr::P_D, vr::V_D, vr::A_D, vr::J_D, vr::S_D].into_iter().enumerate() {
@@ -487,16 +422,16 @@ fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
 
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
-    let mut c = Sim::<ExponentialFt>::new(|_| {}, set_generic_inputs).unwrap();
-    c.m.outputs(&mut c.s, 0.0);
-    let base = c.s.real.clone();
+    let mut c = Local::<ExponentialFt>::new(set_generic_inputs).unwrap();
+    c.model.outputs(&mut c.store, 0.0);
+    let base = c.store.real.clone();
     let vars = c.table.variables().to_vec();
     let outputs: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output).collect();
     let mut used = vec![0usize; outputs.len()];
     for input in vars.iter().filter(|v| v.causality == Causality::Input) {
-        let mut s = c.s.clone();
+        let mut s = c.store.clone();
         s.real[input.vr as usize] += 1e-4;
-        c.m.outputs(&mut s, 0.0);
+        c.model.outputs(&mut s, 0.0);
         for (o, out) in outputs.iter().enumerate() {
             let delta = (s.real[out.vr as usize] - base[out.vr as usize]).abs();
             if delta > 1e-13 * base[out.vr as usize].abs().max(1.0) {
@@ -528,17 +463,17 @@ fn declared_feedthrough_covers_every_dependency() {
 #[test]
 fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
     for frame in [0, 1, 2] {
-        let mut c = Sim::<ExponentialFt>::new(|s| s.integer[vr::FRAME as usize] = frame, |_| {}).unwrap();
-        c.s.set_vec3(vr::P, [0.02, -0.01, 0.01]);
-        c.s.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.m.outputs(&mut c.s, 0.0);
+        let mut c = Local::<ExponentialFt>::new(|s| s.integer[vr::FRAME as usize] = frame).unwrap();
+        c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
+        c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
+        c.model.outputs(&mut c.store, 0.0);
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];
-        w.copy_from_slice(&c.s.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
+        w.copy_from_slice(&c.store.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
         let (f, tau) = rf.wrench_from_speeds(&w);
         assert!((f - c.get("f")).abs() < 1e-9 * f, "frame {frame}");
-        let t = v3(c.s.vec3(vr::TAU));
+        let t = v3(c.store.vec3(vr::TAU));
         assert!((tau - t).norm() < 1e-9 * f, "frame {frame}: {tau:?} vs {t:?}");
     }
 }
@@ -572,70 +507,45 @@ fn gain_conditions_are_refused_with_their_name() {
         ),
     ];
     for (set, what) in cases {
-        let e = Sim::<ExponentialFt>::new(|s| set(s), |_| {}).err().expect("refused");
+        let e = Local::<ExponentialFt>::new(|s| set(s)).expect_err("refused");
         assert!(matches!(e, ModelError::Error(_)));
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
     // a tunable gain changed after initialization is re-checked
-    let mut c = Sim::<ExponentialFt>::new(|_| {}, |_| {}).unwrap();
-    c.s.real[vr::P_FT as usize] = 2.5;
-    let e =
-        c.m.parameters_changed(
-            &mut c.s,
-            &mut Ctx {
-                logger: &mut c.log,
-                resources: None,
-            },
-        )
-        .unwrap_err();
+    let mut c = Local::<ExponentialFt>::new(|_| {}).unwrap();
+    c.store.real[vr::P_FT as usize] = 2.5;
+    let e = c.parameters_changed().unwrap_err();
     assert!(e.to_string().contains("(1, 2)"), "{e}");
 }
 
 #[test]
 fn repeated_roots_and_small_thrust_are_warned() {
-    let c = Sim::<ExponentialFt>::new(|_| {}, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Ok, "{:?}", c.log.recent);
-    assert!(c.log.recent.iter().any(|m| m.contains("roots of eq. (3)")));
+    let c = Local::<ExponentialFt>::new(|_| {}).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Ok, "{:?}", c.logger.recent);
+    assert!(c.logger.recent.iter().any(|m| m.contains("roots of eq. (3)")));
     // zeta^2 = 4 lambda
-    let c = Sim::<ExponentialFt>::new(
-        |s| {
-            s.real[vr::ZETA as usize] = 4.0;
-            s.real[vr::LAMBDA as usize] = 4.0;
-        },
-        |_| {},
-    )
+    let c = Local::<ExponentialFt>::new(|s| {
+        s.real[vr::ZETA as usize] = 4.0;
+        s.real[vr::LAMBDA as usize] = 4.0;
+    })
     .unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("repeated roots")),
-        "{:?}",
-        c.log.recent
-    );
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
+    c.assert_logged("repeated roots");
     // alpha a root: s^2 + 4 s + 3 = (s + 1)(s + 3), alpha = 1
-    let c = Sim::<ExponentialFt>::new(
-        |s| {
-            s.real[vr::ALPHA as usize] = 1.0;
-            s.real[vr::LAMBDA as usize] = 3.0;
-        },
-        |_| {},
-    )
+    let c = Local::<ExponentialFt>::new(|s| {
+        s.real[vr::ALPHA as usize] = 1.0;
+        s.real[vr::LAMBDA as usize] = 3.0;
+    })
     .unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("repeated roots")),
-        "{:?}",
-        c.log.recent
-    );
+    c.assert_logged("repeated roots");
     // f(0) below f_eps
-    let c = Sim::<ExponentialFt>::new(
-        |s| {
-            s.boolean[vr::F0_AUTO as usize] = false;
-            s.real[vr::F0 as usize] = 0.0;
-        },
-        |_| {},
-    )
+    let c = Local::<ExponentialFt>::new(|s| {
+        s.boolean[vr::F0_AUTO as usize] = false;
+        s.real[vr::F0 as usize] = 0.0;
+    })
     .unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
-    assert!(c.log.recent.iter().any(|m| m.contains("f_eps")));
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
+    assert!(c.logger.recent.iter().any(|m| m.contains("f_eps")));
 }
 
 #[test]
@@ -678,64 +588,11 @@ fn serialized_state_restores_the_thrust_state() {
 // ---------------------------------------------------------------------------------------
 // closed loop: multirotor + reference + exponential_ft at 1 kHz, through their Model impls
 
-struct Loop {
-    plant: Sim<multirotor::Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<ExponentialFt>,
-    plant_to_ctrl: Vec<(usize, usize)>,
-    ref_to_ctrl: Vec<(usize, usize)>,
-    ctrl_to_plant: Vec<(usize, usize)>,
-}
-
-impl Loop {
-    /// Initializes plant and reference, propagates their outputs to the controller's inputs,
-    /// then initializes the controller (as a master does), and its outputs to the plant.
-    fn new(plant: impl FnOnce(&mut Store), reference: impl FnOnce(&mut Store), ctrl: impl FnOnce(&mut Store)) -> Loop {
-        let plant = Sim::<multirotor::Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dummy = Sim::<ExponentialFt>::new(|_| {}, |_| {}).unwrap();
-        let plant_to_ctrl = plant.links(&dummy);
-        let ref_to_ctrl = reference.links(&dummy);
-        let ctrl = Sim::<ExponentialFt>::new(ctrl, |s| {
-            for &(a, b) in &plant_to_ctrl {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &ref_to_ctrl {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
-        let ctrl_to_plant = ctrl.links(&plant);
-        assert_eq!(plant_to_ctrl.len(), 3 + 3 + 9 + 3);
-        assert_eq!(ref_to_ctrl.len(), 5 * 3);
-        assert_eq!(ctrl_to_plant.len(), 1 + 3 + 8);
-        let mut l = Loop {
-            plant,
-            reference,
-            ctrl,
-            plant_to_ctrl,
-            ref_to_ctrl,
-            ctrl_to_plant,
-        };
-        copy(&l.ctrl, &mut l.plant, &l.ctrl_to_plant);
-        l
-    }
-
-    /// One communication step of `h` from `t` (Jacobi: every FMU steps with the inputs of `t`).
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        copy(&self.plant, &mut self.ctrl, &self.plant_to_ctrl);
-        copy(&self.reference, &mut self.ctrl, &self.ref_to_ctrl);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.ctrl_to_plant);
-    }
-}
+type Loop = ClosedLoop<multirotor::Multirotor, reference::Reference, ExponentialFt>;
 
 /// Seed 001 setup: helix (reference trajectory 2), b(0) = [0, 0.35, 0], Omega(0) = [0, 0, 1].
 fn seed001_loop() -> Loop {
-    Loop::new(
+    let l = Loop::new(
         |s| {
             s.set_vec3(multirotor::vr::P0, [0.0, 0.35, 0.0]);
             s.set_vec3(multirotor::vr::OMEGA0, [0.0, 0.0, 1.0]);
@@ -743,6 +600,9 @@ fn seed001_loop() -> Loop {
         |s| s.integer[reference::vr::TRAJECTORY as usize] = 2,
         |_| {},
     )
+    .unwrap();
+    assert_eq!(l.link_counts(), [3 + 3 + 9 + 3, 5 * 3, 1 + 3 + 8]);
+    l
 }
 
 /// `b~(t0 + tau)` from `(b~, v~, a~)(t0)` by eq. (3), `b~''' = -(alpha + zeta) b~'' - (zeta
@@ -787,8 +647,13 @@ struct Run {
 
 fn run_seed001(h: f64) -> Run {
     let mut l = seed001_loop();
-    assert_eq!(l.ctrl.log.worst, fmu_export::Status::Ok, "{:?}", l.ctrl.log.recent);
-    let cfg = l.ctrl.m.cfg.clone().unwrap();
+    assert_eq!(
+        l.ctrl.logger.worst,
+        fmu_export::Status::Ok,
+        "{:?}",
+        l.ctrl.logger.recent
+    );
+    let cfg = l.ctrl.model.cfg.clone().unwrap();
     let k = cfg.params;
     let v0 = l.ctrl.get("V_rot");
     let settle = cfg.settling(v0);
@@ -811,7 +676,7 @@ fn run_seed001(h: f64) -> Run {
     let at = |ts: f64| (ts / h).round() as usize;
     for i in 0..n {
         let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         let tn = t + h;
         let e = l.ctrl.get("e_Omega_norm");
         let v = l.ctrl.get("V_rot");
@@ -828,13 +693,13 @@ fn run_seed001(h: f64) -> Run {
         }
         if i + 1 == at(1.0) {
             r.at1 = [
-                v3(l.ctrl.s.vec3(vr::E_B)),
-                v3(l.ctrl.s.vec3(vr::E_V)),
-                v3(l.ctrl.s.vec3(vr::E_A)),
+                v3(l.ctrl.store.vec3(vr::E_B)),
+                v3(l.ctrl.store.vec3(vr::E_V)),
+                v3(l.ctrl.store.vec3(vr::E_A)),
             ];
         }
         if i + 1 == at(3.0) {
-            r.eb3 = v3(l.ctrl.s.vec3(vr::E_B));
+            r.eb3 = v3(l.ctrl.store.vec3(vr::E_B));
         }
         for (j, ts) in [1.0, 3.0, 5.0, 10.0].into_iter().enumerate() {
             if i + 1 == at(ts) {
@@ -845,7 +710,7 @@ fn run_seed001(h: f64) -> Run {
             r.floor = r.floor.max(l.ctrl.get("e_b_norm"));
         }
     }
-    r.yaw_rate_end = l.plant.s.vec3(multirotor::vr::OMEGA)[2];
+    r.yaw_rate_end = l.plant.store.vec3(multirotor::vr::OMEGA)[2];
     r
 }
 

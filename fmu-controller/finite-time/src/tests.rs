@@ -2,7 +2,8 @@
 //! `multirotor` plant and the `reference` trajectory (in process, via their `Model` impls).
 
 use super::*;
-use fmu_export::{Logger, Table, model_description::Causality};
+use fmu_export::local::{ClosedLoop, Local};
+use fmu_export::{Logger, model_description::Causality};
 use law::{Params, Reference, State, control};
 use plant_physics::FramePreset;
 use plant_physics::so3;
@@ -19,118 +20,7 @@ fn helix(t: f64) -> Reference {
     reference_of(&trajectory::seed001_helix(t, 0.0))
 }
 
-/// One model with its store and logger.
-struct Sim<M: Model> {
-    m: M,
-    s: Store,
-    table: Table,
-    log: Logger,
-}
-
-impl<M: Model> Sim<M> {
-    fn new(set: impl FnOnce(&mut Store), inputs: impl FnOnce(&mut Store)) -> Result<Self, ModelError> {
-        let table = Table::new(M::variables()).unwrap();
-        let mut s = table.start_store();
-        set(&mut s);
-        inputs(&mut s);
-        let mut m = M::new(&s);
-        let mut log = Logger::new(None, true);
-        m.initialize(
-            &mut s,
-            &mut Ctx {
-                logger: &mut log,
-                resources: None,
-            },
-        )?;
-        Ok(Sim { m, s, table, log })
-    }
-    fn get(&self, name: &str) -> f64 {
-        let v = self.table.by_name(name).unwrap_or_else(|| panic!("no variable {name}"));
-        self.s.real[v.vr as usize]
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        self.m
-            .step(
-                &mut self.s,
-                t,
-                h,
-                &mut Ctx {
-                    logger: &mut self.log,
-                    resources: None,
-                },
-            )
-            .unwrap();
-        self.m.outputs(&mut self.s, t + h);
-    }
-    fn links<N: Model>(&self, to: &Sim<N>) -> Vec<(usize, usize)> {
-        self.table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.start.kind() == fmu_export::Kind::Real)
-            .filter_map(|v| {
-                to.table
-                    .by_name(&v.name)
-                    .filter(|w| w.causality == Causality::Input)
-                    .map(|w| (v.vr as usize, w.vr as usize))
-            })
-            .collect()
-    }
-}
-
-fn copy<A: Model, B: Model>(from: &Sim<A>, to: &mut Sim<B>, links: &[(usize, usize)]) {
-    for &(a, b) in links {
-        to.s.real[b] = from.s.real[a];
-    }
-}
-
-struct Loop {
-    plant: Sim<multirotor::Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<FiniteTime>,
-    plant_to_ctrl: Vec<(usize, usize)>,
-    ref_to_ctrl: Vec<(usize, usize)>,
-    ctrl_to_plant: Vec<(usize, usize)>,
-}
-
-impl Loop {
-    fn new(plant: impl FnOnce(&mut Store), reference: impl FnOnce(&mut Store), ctrl: impl FnOnce(&mut Store)) -> Loop {
-        let plant = Sim::<multirotor::Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dummy = Sim::<FiniteTime>::new(|_| {}, |_| {}).unwrap();
-        let plant_to_ctrl = plant.links(&dummy);
-        let ref_to_ctrl = reference.links(&dummy);
-        let ctrl = Sim::<FiniteTime>::new(ctrl, |s| {
-            for &(a, b) in &plant_to_ctrl {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &ref_to_ctrl {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
-        let ctrl_to_plant = ctrl.links(&plant);
-        let mut l = Loop {
-            plant,
-            reference,
-            ctrl,
-            plant_to_ctrl,
-            ref_to_ctrl,
-            ctrl_to_plant,
-        };
-        copy(&l.ctrl, &mut l.plant, &l.ctrl_to_plant);
-        l
-    }
-
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        copy(&self.plant, &mut self.ctrl, &self.plant_to_ctrl);
-        copy(&self.reference, &mut self.ctrl, &self.ref_to_ctrl);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.ctrl_to_plant);
-    }
-}
+type Loop = ClosedLoop<multirotor::Multirotor, reference::Reference, FiniteTime>;
 
 fn seed001_loop(ctrl: impl FnOnce(&mut Store)) -> Loop {
     Loop::new(
@@ -141,6 +31,7 @@ fn seed001_loop(ctrl: impl FnOnce(&mut Store)) -> Loop {
         |s| s.integer[reference::vr::TRAJECTORY as usize] = 2,
         ctrl,
     )
+    .unwrap()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -239,15 +130,18 @@ fn hover_with_the_reference_heading_is_exactly_m_g_and_zero_torque() {
     assert_eq!((out.omega_d, out.omega_d_dot), (Vector3::zeros(), Vector3::zeros()));
     assert_eq!((out.v_tr, out.v_rot, out.att_angle), (0.0, 0.0, 0.0));
     // through the model
-    let mut c =
-        Sim::<FiniteTime>::new(|s| s.integer[vr::HEADING as usize] = 1, |s| s.set_vec3(vr::P, p.into())).unwrap();
-    c.s.set_vec3(vr::P_D, p.into());
-    c.step(0.0, 1e-3);
+    let mut c = Local::<FiniteTime>::new(|s| {
+        s.integer[vr::HEADING as usize] = 1;
+        s.set_vec3(vr::P, p.into());
+    })
+    .unwrap();
+    c.store.set_vec3(vr::P_D, p.into());
+    c.step(1e-3).unwrap();
     assert_eq!(c.get("f"), 4.34 * 9.81);
-    assert_eq!(c.s.vec3(vr::TAU), [0.0; 3]);
+    assert_eq!(c.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
     for i in 0..4 {
-        assert!((c.s.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
+        assert!((c.store.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
     }
 }
 
@@ -588,16 +482,20 @@ fn set_generic_inputs(s: &mut Store) {
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
     for heading in [0, 1] {
-        let mut c = Sim::<FiniteTime>::new(|s| s.integer[vr::HEADING as usize] = heading, set_generic_inputs).unwrap();
-        c.m.outputs(&mut c.s, 0.0);
-        let base = c.s.real.clone();
+        let mut c = Local::<FiniteTime>::new(|s| {
+            s.integer[vr::HEADING as usize] = heading;
+            set_generic_inputs(s);
+        })
+        .unwrap();
+        c.model.outputs(&mut c.store, 0.0);
+        let base = c.store.real.clone();
         let vars = c.table.variables().to_vec();
         let outputs: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output).collect();
         let mut used = vec![0usize; outputs.len()];
         for input in vars.iter().filter(|v| v.causality == Causality::Input) {
-            let mut s = c.s.clone();
+            let mut s = c.store.clone();
             s.real[input.vr as usize] += 1e-4;
-            c.m.outputs(&mut s, 0.0);
+            c.model.outputs(&mut s, 0.0);
             for (o, out) in outputs.iter().enumerate() {
                 let delta = (s.real[out.vr as usize] - base[out.vr as usize]).abs();
                 if delta > 1e-13 * base[out.vr as usize].abs().max(1.0) {
@@ -626,24 +524,21 @@ fn declared_feedthrough_covers_every_dependency() {
 fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
     for frame in [0, 1, 2] {
         // the reference heading keeps the command small enough for positive rotor thrusts
-        let mut c = Sim::<FiniteTime>::new(
-            |s| {
-                s.integer[vr::FRAME as usize] = frame;
-                s.integer[vr::HEADING as usize] = 1;
-            },
-            |_| {},
-        )
+        let mut c = Local::<FiniteTime>::new(|s| {
+            s.integer[vr::FRAME as usize] = frame;
+            s.integer[vr::HEADING as usize] = 1;
+        })
         .unwrap();
-        c.s.set_vec3(vr::P, [0.02, -0.01, 0.01]);
-        c.s.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.m.outputs(&mut c.s, 0.0);
+        c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
+        c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
+        c.model.outputs(&mut c.store, 0.0);
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];
-        w.copy_from_slice(&c.s.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
+        w.copy_from_slice(&c.store.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
         let (f, tau) = rf.wrench_from_speeds(&w);
         assert!((f - c.get("f")).abs() < 1e-9 * f, "frame {frame}");
-        let t = v3(c.s.vec3(vr::TAU));
+        let t = v3(c.store.vec3(vr::TAU));
         assert!((tau - t).norm() < 1e-9 * f, "frame {frame}: {tau:?} vs {t:?}");
     }
 }
@@ -681,60 +576,38 @@ fn gain_conditions_are_refused_with_their_name() {
         ),
     ];
     for (set, what) in cases {
-        let e = Sim::<FiniteTime>::new(|s| set(s), |_| {}).err().expect("refused");
+        let e = Local::<FiniteTime>::new(|s| set(s)).expect_err("refused");
         assert!(matches!(e, ModelError::Error(_)));
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
-    let mut c = Sim::<FiniteTime>::new(|_| {}, |_| {}).unwrap();
-    c.s.real[vr::P_TR as usize] = 2.5;
-    let e =
-        c.m.parameters_changed(
-            &mut c.s,
-            &mut Ctx {
-                logger: &mut c.log,
-                resources: None,
-            },
-        )
-        .unwrap_err();
+    let mut c = Local::<FiniteTime>::new(|_| {}).unwrap();
+    c.store.real[vr::P_TR as usize] = 2.5;
+    let e = c.parameters_changed().unwrap_err();
     assert!(e.to_string().contains("(1, 2)"), "{e}");
 }
 
 #[test]
 fn theorem_hypotheses_outside_the_refusals_are_warned() {
-    let c = Sim::<FiniteTime>::new(|_| {}, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Ok, "{:?}", c.log.recent);
-    assert!(c.log.recent.iter().any(|m| m.contains("initial Lyapunov values")));
+    let c = Local::<FiniteTime>::new(|_| {}).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Ok, "{:?}", c.logger.recent);
+    assert!(c.logger.recent.iter().any(|m| m.contains("initial Lyapunov values")));
     // repeated K
-    let c = Sim::<FiniteTime>::new(|s| s.real[vr::KK as usize + 2] = 0.9, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("Morse function")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<FiniteTime>::new(|s| s.real[vr::KK as usize + 2] = 0.9).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
+    c.assert_logged("Morse function");
     // eps = 0
-    let c = Sim::<FiniteTime>::new(|s| s.real[vr::EPS_S as usize] = 0.0, |_| {}).unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("eps_s = 0")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<FiniteTime>::new(|s| s.real[vr::EPS_S as usize] = 0.0).unwrap();
+    c.assert_logged("eps_s = 0");
     // initial attitude at a critical point: R = rotation by pi about e1, R_d = I
-    let c = Sim::<FiniteTime>::new(
-        |s| s.integer[vr::HEADING as usize] = 1,
-        |s| {
-            s.set_mat3(
-                vr::R,
-                rows(&so3::rotation_about_axis(&Vector3::x(), std::f64::consts::PI)),
-            )
-        },
-    )
+    let c = Local::<FiniteTime>::new(|s| {
+        s.integer[vr::HEADING as usize] = 1;
+        s.set_mat3(
+            vr::R,
+            rows(&so3::rotation_about_axis(&Vector3::x(), std::f64::consts::PI)),
+        );
+    })
     .unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("critical point")),
-        "{:?}",
-        c.log.recent
-    );
+    c.assert_logged("critical point");
 }
 
 #[test]
@@ -776,7 +649,12 @@ fn crossings(series: &[(f64, f64)], levels: &[f64]) -> Vec<f64> {
 fn closed_loop_seed001_helix_converges_in_finite_time() {
     let h = 1e-3;
     let mut l = seed001_loop(|_| {});
-    assert_eq!(l.ctrl.log.worst, fmu_export::Status::Ok, "{:?}", l.ctrl.log.recent);
+    assert_eq!(
+        l.ctrl.logger.worst,
+        fmu_export::Status::Ok,
+        "{:?}",
+        l.ctrl.logger.recent
+    );
     let att0 = l.ctrl.get("att_err");
     let mut att = Vec::new();
     let mut vrot = Vec::new();
@@ -785,7 +663,7 @@ fn closed_loop_seed001_helix_converges_in_finite_time() {
     let mut max_late = [0.0f64; 3];
     for i in 0..10_000 {
         let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         let tn = t + h;
         att.push((tn, l.ctrl.get("att_err")));
         vrot.push((tn, l.ctrl.get("V_rot")));
@@ -794,7 +672,7 @@ fn closed_loop_seed001_helix_converges_in_finite_time() {
             max_late[0] = max_late[0].max(l.ctrl.get("e_b_norm"));
             max_late[1] = max_late[1].max(l.ctrl.get("att_err"));
             max_late[2] = max_late[2].max(l.ctrl.get("e_Omega_norm"));
-            max_tau_late = max_tau_late.max(v3(l.ctrl.s.vec3(vr::TAU)).norm());
+            max_tau_late = max_tau_late.max(v3(l.ctrl.store.vec3(vr::TAU)).norm());
         }
     }
     let att_levels = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6];

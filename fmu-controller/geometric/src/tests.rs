@@ -2,7 +2,8 @@
 //! `multirotor` plant and the `reference` trajectory (in process, via their `Model` impls).
 
 use super::*;
-use fmu_export::{Logger, Table};
+use fmu_export::Logger;
+use fmu_export::local::{ClosedLoop, Local};
 use law::{Params, Reference, State, control};
 use plant_physics::FramePreset;
 use plant_physics::{RigidBody, RigidBodyState, Wrench, so3};
@@ -72,17 +73,17 @@ fn hover_gives_exactly_m_g_and_zero_torque() {
     assert_eq!(out.cmd.r_c, Matrix3::identity());
     assert_eq!(out.psi, 0.0);
     // through the model, with the default parameters (Lee et al.) and default inputs
-    let mut c = Sim::<Geometric>::new(|s| s.set_vec3(vr::P, p.into()), |_| {}).unwrap();
-    c.s.set_vec3(vr::P_D, p.into());
-    c.m.outputs(&mut c.s, 0.0);
+    let mut c = Local::<Geometric>::new(|s| s.set_vec3(vr::P, p.into())).unwrap();
+    c.store.set_vec3(vr::P_D, p.into());
+    c.model.outputs(&mut c.store, 0.0);
     assert_eq!(c.get("f"), 4.34 * 9.81);
-    assert_eq!(c.s.vec3(vr::TAU), [0.0; 3]);
+    assert_eq!(c.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
     for i in 0..4 {
-        assert!((c.s.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
+        assert!((c.store.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
     }
     assert!(
-        c.s.real[vr::W_CMD as usize + 4..vr::W_CMD as usize + 8]
+        c.store.real[vr::W_CMD as usize + 4..vr::W_CMD as usize + 8]
             .iter()
             .all(|&w| w == 0.0)
     );
@@ -373,107 +374,35 @@ fn thrust_clip_applies_only_when_asked() {
 // ---------------------------------------------------------------------------------------
 // the model interface
 
-/// One model with its store and logger.
-struct Sim<M: Model> {
-    m: M,
-    s: Store,
-    table: Table,
-    log: Logger,
-}
-
-impl<M: Model> Sim<M> {
-    /// Start values, `set` applied, then `inputs` (values present at initialization), then
-    /// initialized.
-    fn new(set: impl FnOnce(&mut Store), inputs: impl FnOnce(&mut Store)) -> Result<Self, ModelError> {
-        let table = Table::new(M::variables()).unwrap();
-        let mut s = table.start_store();
-        set(&mut s);
-        inputs(&mut s);
-        let mut m = M::new(&s);
-        let mut log = Logger::new(None, true);
-        m.initialize(
-            &mut s,
-            &mut Ctx {
-                logger: &mut log,
-                resources: None,
-            },
-        )?;
-        Ok(Sim { m, s, table, log })
-    }
-    fn vr(&self, name: &str) -> usize {
-        self.table
-            .by_name(name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-            .vr as usize
-    }
-    fn get(&self, name: &str) -> f64 {
-        self.s.real[self.vr(name)]
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        self.m
-            .step(
-                &mut self.s,
-                t,
-                h,
-                &mut Ctx {
-                    logger: &mut self.log,
-                    resources: None,
-                },
-            )
-            .unwrap();
-        self.m.outputs(&mut self.s, t + h);
-    }
-    /// (from vr, to vr) of every Real output here that is a Real input of `to`.
-    fn links<N: Model>(&self, to: &Sim<N>) -> Vec<(usize, usize)> {
-        use model_description::Causality;
-        self.table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.start.kind() == fmu_export::Kind::Real)
-            .filter_map(|v| {
-                to.table
-                    .by_name(&v.name)
-                    .filter(|w| w.causality == Causality::Input)
-                    .map(|w| (v.vr as usize, w.vr as usize))
-            })
-            .collect()
-    }
-}
-
-fn copy<A: Model, B: Model>(from: &Sim<A>, to: &mut Sim<B>, links: &[(usize, usize)]) {
-    for &(a, b) in links {
-        to.s.real[b] = from.s.real[a];
-    }
-}
-
 use fmu_export::model_description;
 
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
     use model_description::Causality;
-    let mut c = Sim::<Geometric>::new(|_| {}, |_| {}).unwrap();
+    let mut c = Local::<Geometric>::new(|_| {}).unwrap();
     // a generic operating point: off the helix, tilted, rotating
     let d = trajectory::lee_helix(0.4);
     for k in 0..5 {
-        c.s.set_vec3([vr::P_D, vr::V_D, vr::A_D, vr::J_D, vr::S_D][k], d.p(k).into());
+        c.store
+            .set_vec3([vr::P_D, vr::V_D, vr::A_D, vr::J_D, vr::S_D][k], d.p(k).into());
     }
     let b = d.b1d();
     for (k, base) in [vr::B1D, vr::B1D_DOT, vr::B1D_DDOT].into_iter().enumerate() {
-        c.s.set_vec3(base, b[k].into());
+        c.store.set_vec3(base, b[k].into());
     }
-    c.s.set_vec3(vr::P, [0.1, 0.2, 0.3]);
-    c.s.set_vec3(vr::V, [0.3, -0.1, 0.2]);
-    c.s.set_mat3(vr::R, rows(&so3::exp(&Vector3::new(0.2, -0.3, 0.9))));
-    c.s.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
-    c.m.outputs(&mut c.s, 0.0);
-    let base = c.s.real.clone();
+    c.store.set_vec3(vr::P, [0.1, 0.2, 0.3]);
+    c.store.set_vec3(vr::V, [0.3, -0.1, 0.2]);
+    c.store.set_mat3(vr::R, rows(&so3::exp(&Vector3::new(0.2, -0.3, 0.9))));
+    c.store.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
+    c.model.outputs(&mut c.store, 0.0);
+    let base = c.store.real.clone();
     let vars = c.table.variables().to_vec();
     let outputs: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output).collect();
     let mut used = vec![0usize; outputs.len()];
     for input in vars.iter().filter(|v| v.causality == Causality::Input) {
-        let mut s = c.s.clone();
+        let mut s = c.store.clone();
         s.real[input.vr as usize] += 1e-4;
-        c.m.outputs(&mut s, 0.0);
+        c.model.outputs(&mut s, 0.0);
         for (o, out) in outputs.iter().enumerate() {
             let delta = (s.real[out.vr as usize] - base[out.vr as usize]).abs();
             if delta > 1e-13 * base[out.vr as usize].abs().max(1.0) {
@@ -503,17 +432,17 @@ fn declared_feedthrough_covers_every_dependency() {
 #[test]
 fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
     for frame in [0, 1, 2] {
-        let mut c = Sim::<Geometric>::new(|s| s.integer[vr::FRAME as usize] = frame, |_| {}).unwrap();
-        c.s.set_vec3(vr::P, [0.02, -0.01, 0.01]);
-        c.s.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.m.outputs(&mut c.s, 0.0);
+        let mut c = Local::<Geometric>::new(|s| s.integer[vr::FRAME as usize] = frame).unwrap();
+        c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
+        c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
+        c.model.outputs(&mut c.store, 0.0);
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];
-        w.copy_from_slice(&c.s.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
+        w.copy_from_slice(&c.store.real[vr::W_CMD as usize..vr::W_CMD as usize + MAX_ROTORS]);
         let (f, tau) = rf.wrench_from_speeds(&w);
         assert!((f - c.get("f")).abs() < 1e-9 * f, "frame {frame}");
-        let t = v3(c.s.vec3(vr::TAU));
+        let t = v3(c.store.vec3(vr::TAU));
         assert!((tau - t).norm() < 1e-9 * f, "frame {frame}: {tau:?} vs {t:?}");
     }
 }
@@ -538,7 +467,7 @@ fn bad_parameters_are_refused_with_their_name() {
             "f_min",
         ),
     ] {
-        let e = Sim::<Geometric>::new(|s| set(s), |_| {}).err().expect("refused");
+        let e = Local::<Geometric>::new(|s| set(s)).expect_err("refused");
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
 }
@@ -546,30 +475,18 @@ fn bad_parameters_are_refused_with_their_name() {
 #[test]
 fn gain_conditions_are_checked_at_initialization() {
     // hover, no error: nothing to warn about
-    let c = Sim::<Geometric>::new(|_| {}, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Ok, "{:?}", c.log.recent);
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("position-tracking theorem")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<Geometric>::new(|_| {}).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Ok, "{:?}", c.logger.recent);
+    c.assert_logged("position-tracking theorem");
     // Case II attitude: outside the position theorem's region, inside the attitude one
     let r0 = so3::rotation_about_axis(&Vector3::x(), 178.2f64.to_radians());
-    let c = Sim::<Geometric>::new(|_| {}, |s| s.set_mat3(vr::R, rows(&r0))).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
-    assert!(
-        c.log.recent.iter().any(|m| m.contains(">= 1: outside the region")),
-        "{:?}",
-        c.log.recent
-    );
-    assert!(!c.log.recent.iter().any(|m| m.contains("region of attraction of")));
+    let c = Local::<Geometric>::new(|s| s.set_mat3(vr::R, rows(&r0))).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
+    c.assert_logged(">= 1: outside the region");
+    assert!(!c.logger.recent.iter().any(|m| m.contains("region of attraction of")));
     // a large initial angular-velocity error leaves the attitude region too
-    let c = Sim::<Geometric>::new(|_| {}, |s| s.set_vec3(vr::OMEGA, [0.0, 0.0, 40.0])).unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("region of attraction of")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<Geometric>::new(|s| s.set_vec3(vr::OMEGA, [0.0, 0.0, 40.0])).unwrap();
+    c.assert_logged("region of attraction of");
 }
 
 #[test]
@@ -599,63 +516,10 @@ fn serialized_state_restores_the_controller() {
 // ---------------------------------------------------------------------------------------
 // closed loop: multirotor + reference + geometric at 1 kHz, through their Model impls
 
-struct Loop {
-    plant: Sim<multirotor::Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<Geometric>,
-    plant_to_ctrl: Vec<(usize, usize)>,
-    ref_to_ctrl: Vec<(usize, usize)>,
-    ctrl_to_plant: Vec<(usize, usize)>,
-}
+type Loop = ClosedLoop<multirotor::Multirotor, reference::Reference, Geometric>;
 
-impl Loop {
-    /// Initializes plant and reference, propagates their outputs to the controller's inputs,
-    /// then initializes the controller (as a master does), and its outputs to the plant.
-    fn new(plant: impl FnOnce(&mut Store), reference: impl FnOnce(&mut Store), ctrl: impl FnOnce(&mut Store)) -> Loop {
-        let plant = Sim::<multirotor::Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dummy = Sim::<Geometric>::new(|_| {}, |_| {}).unwrap();
-        let plant_to_ctrl = plant.links(&dummy);
-        let ref_to_ctrl = reference.links(&dummy);
-        let ctrl = Sim::<Geometric>::new(ctrl, |s| {
-            for &(a, b) in &plant_to_ctrl {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &ref_to_ctrl {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
-        let ctrl_to_plant = ctrl.links(&plant);
-        assert_eq!(plant_to_ctrl.len(), 3 + 3 + 9 + 3);
-        assert_eq!(ref_to_ctrl.len(), 8 * 3);
-        assert_eq!(ctrl_to_plant.len(), 1 + 3 + 8);
-        let mut l = Loop {
-            plant,
-            reference,
-            ctrl,
-            plant_to_ctrl,
-            ref_to_ctrl,
-            ctrl_to_plant,
-        };
-        copy(&l.ctrl, &mut l.plant, &l.ctrl_to_plant);
-        l
-    }
-
-    /// One communication step of `h` from `t` (Jacobi: every FMU steps with the inputs of `t`).
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        copy(&self.plant, &mut self.ctrl, &self.plant_to_ctrl);
-        copy(&self.reference, &mut self.ctrl, &self.ref_to_ctrl);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.ctrl_to_plant);
-    }
-}
-
-fn norm3(s: &Sim<Geometric>, vr: u32) -> f64 {
-    v3(s.s.vec3(vr)).norm()
+fn norm3(s: &Local<Geometric>, vr: u32) -> f64 {
+    v3(s.store.vec3(vr)).norm()
 }
 
 /// Closed form of the translational error dynamics once the attitude has converged
@@ -670,13 +534,14 @@ fn linear_error(k: &Params, e0: Vector3<f64>, de0: Vector3<f64>, tau: f64) -> Ve
 
 #[test]
 fn closed_loop_lee_case_i_tracks_the_helix() {
-    let mut l = Loop::new(|_| {}, |_| {}, |_| {});
+    let mut l = Loop::new(|_| {}, |_| {}, |_| {}).unwrap();
+    assert_eq!(l.link_counts(), [3 + 3 + 9 + 3, 8 * 3, 1 + 3 + 8]);
     // the initial conditions are inside the theorem's attitude region (no warning); the
     // coupling conditions are reported for information
-    assert_eq!(l.ctrl.log.worst, fmu_export::Status::Ok);
+    assert_eq!(l.ctrl.logger.worst, fmu_export::Status::Ok);
     let note = l
         .ctrl
-        .log
+        .logger
         .recent
         .iter()
         .find(|m| m.contains("position-tracking theorem"));
@@ -689,8 +554,7 @@ fn closed_loop_lee_case_i_tracks_the_helix() {
     let mut max_psi_after_5: f64 = 0.0;
     let mut max_ex_transient: f64 = 0.0;
     for i in 0..20_000 {
-        let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         let ex = norm3(&l.ctrl, vr::E_X);
         if i + 1 == 5000 {
             ex5 = ex;
@@ -724,13 +588,10 @@ fn closed_loop_lee_case_ii_recovers_from_178_2_degrees() {
         |s| s.set_mat3(multirotor::vr::R0, rows(&r0)),
         |s| s.integer[reference::vr::TRAJECTORY as usize] = 0,
         |_| {},
-    );
+    )
+    .unwrap();
     // the controller saw the flipped initial attitude at initialization
-    assert!(
-        l.ctrl.log.recent.iter().any(|m| m.contains("outside the region")),
-        "{:?}",
-        l.ctrl.log.recent
-    );
+    l.ctrl.assert_logged("outside the region");
     assert!(l.ctrl.get("f") < 0.0, "the ideal law commands negative thrust at t = 0");
     let psi0 = l.ctrl.get("Psi");
     assert!((psi0 - (1.0 - 178.2f64.to_radians().cos())).abs() < 1e-12);
@@ -739,7 +600,7 @@ fn closed_loop_lee_case_ii_recovers_from_178_2_degrees() {
     let mut max_ex: f64 = 0.0;
     for i in 0..10_000 {
         let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         let psi = l.ctrl.get("Psi");
         if psi < 1e-3 && first_below.is_none() {
             first_below = Some(t + h);
@@ -790,20 +651,21 @@ fn closed_loop_rotor_mode_iris_reaches_a_set_point() {
             s.real[vr::KR as usize] = 3.5;
             s.real[vr::KOMEGA as usize] = 1.0;
         },
-    );
+    )
+    .unwrap();
     let h = 1e-3;
-    for i in 0..10_000 {
-        l.step(i as f64 * h, h);
+    for _ in 0..10_000 {
+        l.step(h).unwrap();
     }
     let ex = norm3(&l.ctrl, vr::E_X);
     let psi = l.ctrl.get("Psi");
     let w: Vec<f64> = (0..4)
-        .map(|i| l.plant.s.real[multirotor::vr::W_ROTOR as usize + i])
+        .map(|i| l.plant.store.real[multirotor::vr::W_ROTOR as usize + i])
         .collect();
     println!(
         "iris rotor mode, 0.87 m set-point step with 0.5 rad yaw: |e_x(10 s)| = {ex:.3e} m, Psi = {psi:.3e}, w = {w:?}"
     );
     assert!(ex < 1e-3 && psi < 1e-6, "{ex} {psi}");
-    let yaw = so3::euler_zyx_from_rotation(&mat3(l.plant.s.mat3(multirotor::vr::R))).z;
+    let yaw = so3::euler_zyx_from_rotation(&mat3(l.plant.store.mat3(multirotor::vr::R))).z;
     assert!((yaw - 0.5).abs() < 1e-3, "{yaw}");
 }

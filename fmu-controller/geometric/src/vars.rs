@@ -3,6 +3,7 @@
 //! the `multirotor` and `reference` FMUs, output names equal the `multirotor` inputs.
 
 use fmu_export::{Variable, matrix3, vector};
+use multirotor::signals::{AXES, BODY, FlatVrs, HeadingVrs, LawBodyVrs, StateVrs, matrix_names, names};
 use plant_physics::rotors::MAX_ROTORS;
 
 /// Value references (per base type).
@@ -54,22 +55,6 @@ pub mod vr {
     pub const ROTOR_SPIN: u32 = 2; // 2..=9
     // Boolean parameters
     pub const LIMIT_THRUST: u32 = 0;
-}
-
-const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
-const BODY: [&str; 3] = ["forward (body x)", "right (body y)", "down (body z)"];
-
-/// Lee, Leok, McClamroch 2010 quadrotor (REFERENCE.md).
-const LEE_J: [f64; 3] = [0.0820, 0.0845, 0.1377];
-
-fn names(base: &str, n: usize) -> Vec<String> {
-    (1..=n).map(|i| format!("{base}[{i}]")).collect()
-}
-
-fn matrix_names(base: &str) -> Vec<String> {
-    (1..=3)
-        .flat_map(|i| (1..=3).map(move |j| format!("{base}[{i},{j}]")))
-        .collect()
 }
 
 /// Input names of each input group, for the feedthrough declarations.
@@ -125,37 +110,7 @@ pub const ROTORS: multirotor::rotor_params::RotorVrs = multirotor::rotor_params:
 /// The table.
 pub fn table() -> Vec<Variable> {
     use vr::*;
-    let mut t = vec![
-        Variable::parameter(
-            M,
-            "m",
-            "Vehicle mass used by the law (default: Lee et al. 2010 quadrotor)",
-            4.34,
-        )
-        .unit("kg")
-        .min(1e-9),
-        Variable::parameter(
-            G,
-            "g",
-            "Gravitational acceleration along +e3 (down) used by the law",
-            9.81,
-        )
-        .unit("m/s2")
-        .min(0.0),
-    ];
-    t.extend(matrix3(J, "J", |vr, n, i, j| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Inertia tensor used by the law, body frame, element ({},{}); symmetric positive definite",
-                i + 1,
-                j + 1
-            ),
-            if i == j { LEE_J[i] } else { 0.0 },
-        )
-        .unit("kg.m2")
-    }));
+    let mut t = LawBodyVrs::new(M, G, J).parameters();
     t.push(
         Variable::tunable(KX, "kx", "Position gain kx (Lee et al. 2010: 16)", 16.0)
             .unit("N/m")
@@ -203,59 +158,10 @@ pub fn table() -> Vec<Variable> {
     t.extend(ROTORS.variables());
 
     // inputs: the plant's outputs
-    t.extend(vector(P, "p", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Measured position, NED, {}", AXES[i]), 0.0).unit("m")
-    }));
-    t.extend(vector(V, "v", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Measured velocity, NED, {}", AXES[i]), 0.0).unit("m/s")
-    }));
-    t.extend(matrix3(R, "R", |vr, n, i, j| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured attitude world_from_body, element ({},{})", i + 1, j + 1),
-            if i == j { 1.0 } else { 0.0 },
-        )
-    }));
-    t.extend(vector(OMEGA, "omega", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured angular velocity, body frame, {}", BODY[i]),
-            0.0,
-        )
-        .unit("rad/s")
-    }));
+    t.extend(StateVrs::new(P, V, R, OMEGA).inputs());
     // inputs: the reference's outputs
-    let refs: [(u32, &str, &str, &str); 5] = [
-        (P_D, "p_d", "Desired position", "m"),
-        (V_D, "v_d", "Desired velocity", "m/s"),
-        (A_D, "a_d", "Desired acceleration", "m/s2"),
-        (J_D, "j_d", "Desired jerk", "m/s3"),
-        (S_D, "s_d", "Desired snap", "m/s4"),
-    ];
-    for (base, name, what, unit) in refs {
-        t.extend(vector(base, name, 3, |vr, n, i| {
-            Variable::input(vr, n, &format!("{what}, NED, {}", AXES[i]), 0.0).unit(unit)
-        }));
-    }
-    t.extend(vector(B1D, "b1d", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Desired heading direction (need not be unit or horizontal), NED, {}",
-                AXES[i]
-            ),
-            if i == 0 { 1.0 } else { 0.0 },
-        )
-    }));
-    t.extend(vector(B1D_DOT, "b1d_dot", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Time derivative of b1d, NED, {}", AXES[i]), 0.0).unit("1/s")
-    }));
-    t.extend(vector(B1D_DDOT, "b1d_ddot", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Second time derivative of b1d, NED, {}", AXES[i]), 0.0).unit("1/s2")
-    }));
+    t.extend(FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs());
+    t.extend(HeadingVrs::new(B1D, B1D_DOT, B1D_DDOT).inputs());
 
     // outputs, with their exact direct feedthrough
     let d = Deps::new();

@@ -36,7 +36,6 @@ pub mod gains;
 pub mod law;
 pub mod model;
 pub mod outer;
-pub mod sim;
 pub mod vars;
 
 use fmu_export::{ModelInfo, Store, Variable, vector};

@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::law::{Common, Estimate, Memory, Reference, State, control};
-use crate::sim::{Sim, copy};
+use fmu_export::local::{ClosedLoop, Local};
 use fmu_export::{Logger, Model};
 use plant_physics::{rpy, so3};
 use reference::trajectory::{self, Flat};
@@ -90,13 +90,13 @@ fn hover_gives_exactly_m_g_and_zero_torque() {
         assert!(out.att.e.norm() < 1e-15);
     }
     // through the model, with the default parameters and inputs
-    let mut m = Sim::<Hierarchical>::new(|_| {}, |_| {}).unwrap();
-    m.m.outputs(&mut m.s, 0.0);
+    let mut m = Local::<Hierarchical>::new(|_| {}).unwrap();
+    m.model.outputs(&mut m.store, 0.0);
     assert_eq!(m.get("f"), 4.34 * 9.81);
-    assert_eq!(m.s.vec3(vr::TAU), [0.0; 3]);
+    assert_eq!(m.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
     for i in 0..4 {
-        assert!((m.s.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
+        assert!((m.store.real[vr::W_CMD as usize + i] - w_hover).abs() < 1e-9 * w_hover);
     }
 }
 
@@ -241,25 +241,26 @@ fn mirrored_inputs_give_mirrored_outputs() {
 
 /// A generic operating point: off the helix, tilted, rotating, with an estimate and a
 /// non-trivial memory (after a few steps).
-fn generic_point() -> Sim<Hierarchical> {
-    let mut c = Sim::<Hierarchical>::new(|s| s.real[vr::KI as usize] = 0.5, |_| {}).unwrap();
+fn generic_point() -> Local<Hierarchical> {
+    let mut c = Local::<Hierarchical>::new(|s| s.real[vr::KI as usize] = 0.5).unwrap();
     let d = trajectory::seed001_helix(0.7, 0.3);
     for (k, b) in [vr::P_D, vr::V_D, vr::A_D].into_iter().enumerate() {
-        c.s.set_vec3(b, d.p(k).into());
+        c.store.set_vec3(b, d.p(k).into());
     }
-    c.s.real[vr::PSI_D as usize] = 0.3;
-    c.s.real[vr::PSI_D_DOT as usize] = 0.2;
-    c.s.real[vr::PSI_D_DDOT as usize] = -0.1;
-    c.s.set_vec3(vr::P, [0.1, 0.2, 0.3]);
-    c.s.set_vec3(vr::V, [0.3, -0.1, 0.2]);
-    c.s.set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.2, -0.3, 0.9)));
-    c.s.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
-    c.s.set_vec3(vr::F_EXT_HAT, [0.3, -0.2, 0.5]);
-    c.s.set_vec3(vr::TAU_EXT_HAT, [0.01, 0.02, -0.03]);
-    for k in 0..20 {
-        c.step(k as f64 * 1e-3, 1e-3);
+    c.store.real[vr::PSI_D as usize] = 0.3;
+    c.store.real[vr::PSI_D_DOT as usize] = 0.2;
+    c.store.real[vr::PSI_D_DDOT as usize] = -0.1;
+    c.store.set_vec3(vr::P, [0.1, 0.2, 0.3]);
+    c.store.set_vec3(vr::V, [0.3, -0.1, 0.2]);
+    c.store
+        .set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.2, -0.3, 0.9)));
+    c.store.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
+    c.store.set_vec3(vr::F_EXT_HAT, [0.3, -0.2, 0.5]);
+    c.store.set_vec3(vr::TAU_EXT_HAT, [0.01, 0.02, -0.03]);
+    for _ in 0..20 {
+        c.step(1e-3).unwrap();
     }
-    c.m.outputs(&mut c.s, 0.02);
+    c.model.outputs(&mut c.store, 0.02);
     c
 }
 
@@ -267,7 +268,7 @@ fn generic_point() -> Sim<Hierarchical> {
 /// operating point), except the rotor speeds, whose declaration is a superset.
 #[test]
 fn declared_feedthrough_is_exact() {
-    crate::sim::check_feedthrough(generic_point(), 0.02, &[]);
+    generic_point().check_feedthrough(&["w_cmd"]);
 }
 
 #[test]
@@ -286,7 +287,7 @@ fn bad_parameters_are_refused_with_their_name() {
         (Box::new(|s| s.integer[vr::FRAME as usize] = 9), "frame"),
     ];
     for (set, what) in cases {
-        let e = Sim::<Hierarchical>::new(|s| set(s), |_| {}).expect_err("refused");
+        let e = Local::<Hierarchical>::new(|s| set(s)).expect_err("refused");
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
 }
@@ -294,55 +295,33 @@ fn bad_parameters_are_refused_with_their_name() {
 #[test]
 fn gain_conditions_are_checked_at_initialization() {
     // defaults: no warning, the poles reported
-    let c = Sim::<Hierarchical>::new(|_| {}, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Ok, "{:?}", c.log.recent);
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("pole magnitudes")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<Hierarchical>::new(|_| {}).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Ok, "{:?}", c.logger.recent);
+    c.assert_logged("pole magnitudes");
     // a differentiator slower than the attitude loop
-    let c = Sim::<Hierarchical>::new(|s| s.real[vr::OMEGA_F as usize] = 15.0, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
+    let c = Local::<Hierarchical>::new(|s| s.real[vr::OMEGA_F as usize] = 15.0).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
     assert!(
-        c.log
+        c.logger
             .recent
             .iter()
             .any(|m| m.contains("differentiator natural frequency"))
     );
     // an attitude loop as slow as the position loop
-    let c = Sim::<Hierarchical>::new(
-        |s| {
-            for i in 0..3 {
-                s.real[hvr::K_ETA as usize + i] = 4.0;
-                s.real[hvr::K_ETA_DOT as usize + i] = 3.0;
-            }
-        },
-        |_| {},
-    )
+    let c = Local::<Hierarchical>::new(|s| {
+        for i in 0..3 {
+            s.real[hvr::K_ETA as usize + i] = 4.0;
+            s.real[hvr::K_ETA_DOT as usize + i] = 3.0;
+        }
+    })
     .unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("time-scale separation")),
-        "{:?}",
-        c.log.recent
-    );
+    c.assert_logged("time-scale separation");
     // initial attitude near the RPY singularity, and a reference demanding mu_z >= g
-    let c = Sim::<Hierarchical>::new(
-        |_| {},
-        |s| s.set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.0, 1.52, 0.0))),
-    )
-    .unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("RPY singularity")),
-        "{:?}",
-        c.log.recent
-    );
-    let c = Sim::<Hierarchical>::new(|_| {}, |s| s.real[vr::A_D as usize + 2] = 12.0).unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("mu_z < g")),
-        "{:?}",
-        c.log.recent
-    );
+    let c =
+        Local::<Hierarchical>::new(|s| s.set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.0, 1.52, 0.0)))).unwrap();
+    c.assert_logged("RPY singularity");
+    let c = Local::<Hierarchical>::new(|s| s.real[vr::A_D as usize + 2] = 12.0).unwrap();
+    c.assert_logged("mu_z < g");
 }
 
 #[test]
@@ -384,7 +363,7 @@ fn serialized_state_restores_the_differentiators_and_the_integral() {
 #[test]
 fn the_model_differentiates_the_desired_tilt() {
     let c = Common::lee();
-    let mut m = Sim::<Hierarchical>::new(|_| {}, |_| {}).unwrap();
+    let mut m = Local::<Hierarchical>::new(|_| {}).unwrap();
     let eval = |t: f64| reference_of(&trajectory::seed001_helix(t, 0.0));
     let h = 1e-3;
     let mut worst = [0.0f64; 2];
@@ -392,25 +371,25 @@ fn the_model_differentiates_the_desired_tilt() {
         let t = k as f64 * h;
         let d = eval(t);
         for (i, b) in [vr::P_D, vr::V_D, vr::A_D].into_iter().enumerate() {
-            m.s.set_vec3(b, d.p[i].into());
+            m.store.set_vec3(b, d.p[i].into());
         }
         // the vehicle sits on the reference position (no feedback part): mu_d = a_d
-        m.s.set_vec3(vr::P, d.p[0].into());
-        m.s.set_vec3(vr::V, d.p[1].into());
-        m.m.outputs(&mut m.s, t);
+        m.store.set_vec3(vr::P, d.p[0].into());
+        m.store.set_vec3(vr::V, d.p[1].into());
+        m.model.outputs(&mut m.store, t);
         if t > 1.0 {
             let jet = tilt_jet(&eval, &c, t);
             // lag of the filter on a 1 rad/s signal: 2 zeta / wn = 23 ms of phase
             let lag = 2.0 * c.filter.zeta / c.filter.wn;
             let jet_lag = tilt_jet(&eval, &c, t - lag);
-            let rate = m.get3(vr::ETA_D_DOT);
-            let acc = m.get3(vr::ETA_D_DDOT);
+            let rate = Vector3::from(m.vec3(vr::ETA_D_DOT));
+            let acc = Vector3::from(m.vec3(vr::ETA_D_DDOT));
             for i in 0..2 {
                 worst[0] = worst[0].max((rate[i] - jet_lag[1][i]).abs());
                 worst[1] = worst[1].max((acc[i] - jet[2][i]).abs());
             }
         }
-        m.step(t, h);
+        m.step(h).unwrap();
     }
     println!(
         "differentiator on the seed 001 helix: max |rate - lagged exact| = {:.2e} rad/s, max |acc - exact| = {:.2e} rad/s2",
@@ -422,87 +401,11 @@ fn the_model_differentiates_the_desired_tilt() {
 // ---------------------------------------------------------------------------------------
 // closed loop: multirotor + reference + hierarchical at 1 kHz, through their Model impls
 
-pub(crate) struct Loop {
-    pub plant: Sim<multirotor::Multirotor>,
-    pub reference: Sim<reference::Reference>,
-    pub ctrl: Sim<Hierarchical>,
-    plant_to_ctrl: Vec<(usize, usize)>,
-    ref_to_ctrl: Vec<(usize, usize)>,
-    ctrl_to_plant: Vec<(usize, usize)>,
-}
-
-impl Loop {
-    /// Initializes plant and reference, propagates their outputs to the controller's inputs,
-    /// then initializes the controller (as a master does), and its outputs to the plant.
-    pub fn new(
-        plant: impl FnOnce(&mut Store),
-        reference: impl FnOnce(&mut Store),
-        ctrl: impl FnOnce(&mut Store),
-    ) -> Loop {
-        let plant = Sim::<multirotor::Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dummy = Sim::<Hierarchical>::new(|_| {}, |_| {}).unwrap();
-        let plant_to_ctrl = plant.links(&dummy);
-        let ref_to_ctrl = reference.links(&dummy);
-        let ctrl = Sim::<Hierarchical>::new(ctrl, |s| {
-            for &(a, b) in &plant_to_ctrl {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &ref_to_ctrl {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
-        let ctrl_to_plant = ctrl.links(&plant);
-        assert_eq!(plant_to_ctrl.len(), 3 + 3 + 9 + 3);
-        assert_eq!(ref_to_ctrl.len(), 3 * 3 + 3);
-        assert_eq!(ctrl_to_plant.len(), 1 + 3 + 8);
-        let mut l = Loop {
-            plant,
-            reference,
-            ctrl,
-            plant_to_ctrl,
-            ref_to_ctrl,
-            ctrl_to_plant,
-        };
-        // the master's exchange after initialization evaluates the outputs at t = 0
-        l.ctrl.m.outputs(&mut l.ctrl.s, 0.0);
-        copy(&l.ctrl, &mut l.plant, &l.ctrl_to_plant);
-        l
-    }
-
-    /// One communication step as the master's Gauss-Seidel sweep does it with the plant first:
-    /// plant and reference step, their outputs at `t + h` reach the controller, which then steps
-    /// (seeing values of `t + h`), and the exchange follows.
-    pub fn step_gauss_seidel(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        self.reference.step(t, h);
-        self.reference.m.outputs(&mut self.reference.s, t + h);
-        copy(&self.plant, &mut self.ctrl, &self.plant_to_ctrl);
-        copy(&self.reference, &mut self.ctrl, &self.ref_to_ctrl);
-        self.ctrl.step(t, h);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.ctrl_to_plant);
-    }
-
-    /// One communication step of `h` from `t` (Jacobi: every FMU steps with the inputs of `t`).
-    pub fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        self.reference.m.outputs(&mut self.reference.s, t + h);
-        copy(&self.plant, &mut self.ctrl, &self.plant_to_ctrl);
-        copy(&self.reference, &mut self.ctrl, &self.ref_to_ctrl);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.ctrl_to_plant);
-    }
-}
+type Loop = ClosedLoop<multirotor::Multirotor, reference::Reference, Hierarchical>;
 
 /// The seed 001 setup: helix [0.4 t, 0.4 cos t, 0.6 sin t] (reference trajectory 2, yaw 0),
 /// from p(0) = (0, 0.35, 0), v(0) = 0, R(0) = I, omega(0) = (0, 0, 1) rad/s.
-pub(crate) fn seed001_loop(ctrl: impl FnOnce(&mut Store)) -> Loop {
+fn seed001_loop(ctrl: impl FnOnce(&mut Store)) -> Loop {
     Loop::new(
         |s| {
             s.set_vec3(multirotor::vr::P0, [0.0, 0.35, 0.0]);
@@ -511,12 +414,18 @@ pub(crate) fn seed001_loop(ctrl: impl FnOnce(&mut Store)) -> Loop {
         |s| s.integer[reference::vr::TRAJECTORY as usize] = 2,
         ctrl,
     )
+    .unwrap()
 }
 
 #[test]
 fn closed_loop_tracks_the_seed_001_helix() {
     let mut l = seed001_loop(|_| {});
-    assert_eq!(l.ctrl.log.worst, fmu_export::Status::Ok, "{:?}", l.ctrl.log.recent);
+    assert_eq!(
+        l.ctrl.logger.worst,
+        fmu_export::Status::Ok,
+        "{:?}",
+        l.ctrl.logger.recent
+    );
     let e0 = l.ctrl.get("e_p_norm");
     assert!(
         (e0 - 0.05).abs() < 1e-12,
@@ -527,18 +436,18 @@ fn closed_loop_tracks_the_seed_001_helix() {
     let mut max_tilt: f64 = 0.0;
     for i in 0..20_000 {
         let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         let e = l.ctrl.get("e_p_norm");
         max_all = max_all.max(e);
         let tt = t + h;
         if tt >= 5.0 {
             max_5 = max_5.max(e);
-            max_yaw_5 = max_yaw_5.max(l.ctrl.get3(vr::E_ETA).norm());
+            max_yaw_5 = max_yaw_5.max(Vector3::from(l.ctrl.vec3(vr::E_ETA)).norm());
         }
         if tt >= 10.0 {
             max_10 = max_10.max(e);
         }
-        max_tilt = max_tilt.max(l.ctrl.get3(vr::ETA).xy().norm());
+        max_tilt = max_tilt.max(Vector3::from(l.ctrl.vec3(vr::ETA)).xy().norm());
     }
     println!(
         "seed 001 helix, hierarchical at 1 kHz: |e_p(0)| = 0.05 m, max |e_p| = {max_all:.4} m, max |e_p| for t >= 5 s = \
@@ -563,12 +472,14 @@ fn closed_loop_hover_offset_under_a_constant_force_and_its_integral_removal() {
             |s| s.set_vec3(multirotor::vr::B, b),
             |s| s.integer[reference::vr::TRAJECTORY as usize] = 0,
             |s| s.real[vr::KI as usize] = ki,
-        );
+        )
+        .unwrap();
+        assert_eq!(l.link_counts(), [3 + 3 + 9 + 3, 3 * 3 + 3, 1 + 3 + 8]);
         let h = 1e-3;
-        for i in 0..30_000 {
-            l.step(i as f64 * h, h);
+        for _ in 0..30_000 {
+            l.step(h).unwrap();
         }
-        (l.ctrl.get3(vr::E_P), l.ctrl.get3(vr::XI))
+        (Vector3::from(l.ctrl.vec3(vr::E_P)), Vector3::from(l.ctrl.vec3(vr::XI)))
     };
     let (e_pd, _) = run(0.0);
     let predicted = Vector3::from(b) / (4.34 * crate::vars::DEFAULT_KP);
@@ -603,14 +514,15 @@ fn closed_loop_compensates_a_known_external_wrench() {
             s.set_vec3(vr::F_EXT_HAT, b);
             s.set_vec3(vr::TAU_EXT_HAT, th);
         },
-    );
+    )
+    .unwrap();
     let h = 1e-3;
     let mut worst: f64 = 0.0;
     let mut worst_w: f64 = 0.0;
-    for i in 0..5000 {
-        l.step(i as f64 * h, h);
+    for _ in 0..5000 {
+        l.step(h).unwrap();
         worst = worst.max(l.ctrl.get("e_p_norm"));
-        worst_w = worst_w.max(Vector3::from(l.plant.s.vec3(multirotor::vr::OMEGA)).norm());
+        worst_w = worst_w.max(Vector3::from(l.plant.store.vec3(multirotor::vr::OMEGA)).norm());
     }
     println!(
         "known wrench compensated from the trim attitude (roll {:.4}, pitch {:.4} rad): max |e_p| = {worst:.3e} m, max \
@@ -624,16 +536,16 @@ fn closed_loop_compensates_a_known_external_wrench() {
 /// keeps the loop on track across the +-pi seam.
 #[test]
 fn closed_loop_tracks_an_unbounded_heading() {
-    let mut l = Loop::new(|_| {}, |s| s.integer[reference::vr::TRAJECTORY as usize] = 1, |_| {});
+    let mut l = Loop::new(|_| {}, |s| s.integer[reference::vr::TRAJECTORY as usize] = 1, |_| {}).unwrap();
     let h = 1e-3;
     let mut max_after: f64 = 0.0;
     let mut max_yaw: f64 = 0.0;
     for i in 0..10_000 {
         let t = i as f64 * h;
-        l.step(t, h);
+        l.step(h).unwrap();
         if t + h >= 6.0 {
             max_after = max_after.max(l.ctrl.get("e_p_norm"));
-            max_yaw = max_yaw.max(l.ctrl.get3(vr::E_ETA).z.abs());
+            max_yaw = max_yaw.max(Vector3::from(l.ctrl.vec3(vr::E_ETA)).z.abs());
         }
     }
     println!(
@@ -655,16 +567,17 @@ fn yaw_step_follows_the_linearised_error_dynamics() {
             s.real[reference::vr::PSI_SET as usize] = -e0;
         },
         |_| {},
-    );
+    )
+    .unwrap();
     let (a1, a0) = (DEFAULT_K_ETA_DOT, DEFAULT_K_ETA);
     let (alpha, wd) = (a1 / 2.0, (a0 - a1 * a1 / 4.0).sqrt());
     let h = 1e-3;
     let mut worst: f64 = 0.0;
     for k in 0..1000 {
-        l.step(k as f64 * h, h);
+        l.step(h).unwrap();
         let t = (k + 1) as f64 * h;
         let exact = e0 * (-alpha * t).exp() * ((wd * t).cos() + alpha / wd * (wd * t).sin());
-        worst = worst.max((l.ctrl.get3(vr::E_ETA).z - exact).abs());
+        worst = worst.max((Vector3::from(l.ctrl.vec3(vr::E_ETA)).z - exact).abs());
     }
     println!(
         "hierarchical yaw step of {e0} rad: roots of s^2 + {a1} s + {a0}; worst deviation from the closed form {worst:.2e} rad"
@@ -682,12 +595,11 @@ fn jacobi_and_gauss_seidel_sweeps_give_the_same_loop() {
     let mut b = seed001_loop(|s| s.real[vr::KI as usize] = 1.0);
     let h = 1e-3;
     let mut worst: f64 = 0.0;
-    for k in 0..3000 {
-        let t = k as f64 * h;
-        a.step(t, h);
-        b.step_gauss_seidel(t, h);
-        worst = worst.max((a.ctrl.get3(vr::E_P) - b.ctrl.get3(vr::E_P)).norm());
-        worst = worst.max((a.ctrl.get3(vr::TAU) - b.ctrl.get3(vr::TAU)).norm());
+    for _ in 0..3000 {
+        a.step(h).unwrap();
+        b.step_gauss_seidel(h).unwrap();
+        worst = worst.max((Vector3::from(a.ctrl.vec3(vr::E_P)) - Vector3::from(b.ctrl.vec3(vr::E_P))).norm());
+        worst = worst.max((Vector3::from(a.ctrl.vec3(vr::TAU)) - Vector3::from(b.ctrl.vec3(vr::TAU))).norm());
     }
     println!("Jacobi vs Gauss-Seidel sweep over 3 s of the seed 001 helix: max difference {worst:.2e}");
     assert!(worst < 1e-12, "{worst}");

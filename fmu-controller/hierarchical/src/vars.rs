@@ -4,7 +4,8 @@
 //! output names equal the `multirotor` inputs. Each inner law adds its parameters at value
 //! references 40 to 99 and its diagnostics at 243 to 299.
 
-use fmu_export::{Variable, matrix3, vector};
+use fmu_export::{Variable, vector};
+use multirotor::signals::{FlatVrs, LawBodyVrs, StateVrs, YawVrs, names};
 use plant_physics::rotors::MAX_ROTORS;
 
 /// Value references (per base type) of the shared part.
@@ -60,15 +61,13 @@ pub mod vr {
     pub const ROTOR_SPIN: u32 = 2; // 2..=9
 }
 
-/// World axes, for descriptions.
-pub const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
-/// Body axes, for descriptions.
-pub const BODY: [&str; 3] = ["forward (body x)", "right (body y)", "down (body z)"];
+/// World and body axes, for descriptions.
+pub use multirotor::signals::{AXES, BODY};
 /// Euler angles, for descriptions.
 pub const EULER: [&str; 3] = ["roll phi", "pitch theta", "yaw psi"];
 
 /// Lee, Leok, McClamroch 2010 quadrotor inertia diagonal (REFERENCE.md, seed 001).
-pub const LEE_J: [f64; 3] = [0.0820, 0.0845, 0.1377];
+pub use multirotor::signals::LEE_J;
 /// Default position gain: outer poles at 2.5 rad/s, damping 0.8 (`s^2 + 4 s + 6.25`).
 pub const DEFAULT_KP: f64 = 6.25;
 /// Default velocity gain (see [`DEFAULT_KP`]).
@@ -77,10 +76,6 @@ pub const DEFAULT_KD: f64 = 4.0;
 pub const DEFAULT_OMEGA_F: f64 = 60.0;
 /// Default differentiator damping.
 pub const DEFAULT_ZETA_F: f64 = 0.7;
-
-fn names(base: &str, n: usize) -> Vec<String> {
-    (1..=n).map(|i| format!("{base}[{i}]")).collect()
-}
 
 /// Input names of each input group, for the feedthrough declarations.
 #[derive(Debug, Clone)]
@@ -254,37 +249,7 @@ pub const ROTORS: multirotor::rotor_params::RotorVrs = multirotor::rotor_params:
 /// The shared table followed by the inner law's `law` variables.
 pub fn table(law: Vec<Variable>) -> Vec<Variable> {
     use vr::*;
-    let mut t = vec![
-        Variable::parameter(
-            M,
-            "m",
-            "Vehicle mass used by the law (default: Lee et al. 2010 quadrotor, seed 001)",
-            4.34,
-        )
-        .unit("kg")
-        .min(1e-9),
-        Variable::parameter(
-            G,
-            "g",
-            "Gravitational acceleration along +e3 (down) used by the law",
-            9.81,
-        )
-        .unit("m/s2")
-        .min(0.0),
-    ];
-    t.extend(matrix3(J, "J", |vr, n, i, j| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Inertia tensor used by the law, body frame, element ({},{}); symmetric positive definite",
-                i + 1,
-                j + 1
-            ),
-            if i == j { LEE_J[i] } else { 0.0 },
-        )
-        .unit("kg.m2")
-    }));
+    let mut t = LawBodyVrs::new(M, G, J).parameters();
     t.push(
         Variable::tunable(
             KP,
@@ -330,46 +295,10 @@ pub fn table(law: Vec<Variable>) -> Vec<Variable> {
     t.extend(ROTORS.variables());
 
     // inputs: the plant's outputs
-    t.extend(vector(P, "p", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Measured position, NED, {}", AXES[i]), 0.0).unit("m")
-    }));
-    t.extend(vector(V, "v", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Measured velocity, NED, {}", AXES[i]), 0.0).unit("m/s")
-    }));
-    t.extend(matrix3(R, "R", |vr, n, i, j| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Measured attitude world_from_body, element ({},{}); the law uses its ZYX Euler angles",
-                i + 1,
-                j + 1
-            ),
-            if i == j { 1.0 } else { 0.0 },
-        )
-    }));
-    t.extend(vector(OMEGA, "omega", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured angular velocity, body frame, {}", BODY[i]),
-            0.0,
-        )
-        .unit("rad/s")
-    }));
+    t.extend(StateVrs::new(P, V, R, OMEGA).inputs());
     // inputs: the reference's outputs
-    for (base, name, what, unit) in [
-        (P_D, "p_d", "Desired position", "m"),
-        (V_D, "v_d", "Desired velocity", "m/s"),
-        (A_D, "a_d", "Desired acceleration", "m/s2"),
-    ] {
-        t.extend(vector(base, name, 3, |vr, n, i| {
-            Variable::input(vr, n, &format!("{what}, NED, {}", AXES[i]), 0.0).unit(unit)
-        }));
-    }
-    t.push(Variable::input(PSI_D, "psi_d", "Desired yaw (ZYX, from north towards east)", 0.0).unit("rad"));
-    t.push(Variable::input(PSI_D_DOT, "psi_d_dot", "Desired yaw rate", 0.0).unit("rad/s"));
-    t.push(Variable::input(PSI_D_DDOT, "psi_d_ddot", "Desired yaw acceleration", 0.0).unit("rad/s2"));
+    t.extend(FlatVrs::new(P_D, V_D, A_D).inputs());
+    t.extend(YawVrs::new(PSI_D, PSI_D_DOT, PSI_D_DDOT).inputs());
     // inputs: the wrench estimator's outputs
     t.extend(vector(F_EXT_HAT, "f_ext_hat", 3, |vr, n, i| {
         Variable::input(

@@ -1,76 +1,10 @@
 //! Tests of the law and of the controller in closed loop with the `multirotor` plant and the
 //! `reference` trajectory (in process, through their `Model` impls).
 use super::*;
-use fmu_export::{Logger, Table, model_description};
+use fmu_export::Table;
+use fmu_export::local::{ClosedLoop, Local};
 
-struct Sim<M: Model> {
-    m: M,
-    s: Store,
-    table: Table,
-    log: Logger,
-}
-
-impl<M: Model> Sim<M> {
-    fn new(set: impl FnOnce(&mut Store), inputs: impl FnOnce(&mut Store)) -> Result<Self, ModelError> {
-        let table = Table::new(M::variables()).unwrap();
-        let mut s = table.start_store();
-        set(&mut s);
-        inputs(&mut s);
-        let mut m = M::new(&s);
-        let mut log = Logger::new(None, true);
-        m.initialize(
-            &mut s,
-            &mut Ctx {
-                logger: &mut log,
-                resources: None,
-            },
-        )?;
-        Ok(Sim { m, s, table, log })
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        self.m
-            .step(
-                &mut self.s,
-                t,
-                h,
-                &mut Ctx {
-                    logger: &mut self.log,
-                    resources: None,
-                },
-            )
-            .unwrap();
-        self.m.outputs(&mut self.s, t + h);
-    }
-    fn links<N: Model>(&self, to: &Sim<N>) -> Vec<(usize, usize)> {
-        use model_description::Causality;
-        self.table
-            .variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.start.kind() == fmu_export::Kind::Real)
-            .filter_map(|v| {
-                to.table
-                    .by_name(&v.name)
-                    .filter(|w| w.causality == Causality::Input)
-                    .map(|w| (v.vr as usize, w.vr as usize))
-            })
-            .collect()
-    }
-}
-
-fn copy<A: Model, B: Model>(from: &Sim<A>, to: &mut Sim<B>, links: &[(usize, usize)]) {
-    for &(a, b) in links {
-        to.s.real[b] = from.s.real[a];
-    }
-}
-
-struct Loop {
-    plant: Sim<multirotor::Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<HybridAdaptive>,
-    p2c: Vec<(usize, usize)>,
-    r2c: Vec<(usize, usize)>,
-    c2p: Vec<(usize, usize)>,
-}
+type Loop = ClosedLoop<multirotor::Multirotor, reference::Reference, HybridAdaptive>;
 
 const B: [f64; 3] = [0.3, -0.2, 1.7];
 const TH: [f64; 3] = [0.05, 0.0, -0.02];
@@ -84,53 +18,6 @@ fn paper_plant(s: &mut Store) {
     s.set_vec3(vr::THETA, TH);
 }
 
-impl Loop {
-    fn new(plant: impl FnOnce(&mut Store), reference: impl FnOnce(&mut Store), ctrl: impl FnOnce(&mut Store)) -> Loop {
-        let plant = Sim::<multirotor::Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dummy = Sim::<HybridAdaptive>::new(|_| {}, |_| {}).unwrap();
-        let p2c = plant.links(&dummy);
-        let r2c = reference.links(&dummy);
-        let ctrl = Sim::<HybridAdaptive>::new(ctrl, |s| {
-            for &(a, b) in &p2c {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &r2c {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
-        let c2p = ctrl.links(&plant);
-        assert_eq!(p2c.len(), 3 + 3 + 9 + 3);
-        assert_eq!(r2c.len(), 5 * 3 + 3);
-        assert_eq!(c2p.len(), 1 + 3);
-        let mut l = Loop {
-            plant,
-            reference,
-            ctrl,
-            p2c,
-            r2c,
-            c2p,
-        };
-        copy(&l.ctrl, &mut l.plant, &l.c2p);
-        l
-    }
-
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        copy(&self.plant, &mut self.ctrl, &self.p2c);
-        copy(&self.reference, &mut self.ctrl, &self.r2c);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.c2p);
-    }
-
-    fn get(&self, vr: u32) -> f64 {
-        self.ctrl.s.real[vr as usize]
-    }
-}
-
 fn true_values(s: &mut Store) {
     s.set_vec3(vr::B_TRUE, B);
     s.set_vec3(vr::TH_TRUE, TH);
@@ -141,13 +28,13 @@ fn true_values(s: &mut Store) {
 fn run_checking_v(l: &mut Loop, n: usize, h: f64, mut each: impl FnMut(f64, &Loop)) -> (f64, usize) {
     let mut worst = f64::NEG_INFINITY;
     let mut jumps = 0;
-    let mut vprev = l.get(vr::V_LYAP);
+    let mut vprev = l.ctrl.real(vr::V_LYAP);
     for i in 0..n {
         let t = i as f64 * h;
-        let qb = l.get(vr::Q_LOGIC);
-        l.step(t, h);
-        let vn = l.get(vr::V_LYAP);
-        if l.get(vr::Q_LOGIC) == qb {
+        let qb = l.ctrl.real(vr::Q_LOGIC);
+        l.step(h).unwrap();
+        let vn = l.ctrl.real(vr::V_LYAP);
+        if l.ctrl.real(vr::Q_LOGIC) == qb {
             worst = worst.max(vn - vprev);
         } else {
             jumps += 1;
@@ -170,20 +57,22 @@ fn closed_loop_paper_gains_v_decreases_along_the_flow() {
             s.real[reference::vr::T_SWITCH as usize] = 10.0;
         },
         true_values,
-    );
-    let v0 = l.get(vr::V_LYAP);
+    )
+    .unwrap();
+    assert_eq!(l.link_counts(), [3 + 3 + 9 + 3, 5 * 3 + 3, 1 + 3]);
+    let v0 = l.ctrl.real(vr::V_LYAP);
     let (worst, jumps) = run_checking_v(&mut l, 40_000, 1e-3, |_, _| {});
-    let v40 = l.get(vr::V_LYAP);
-    let b3 = l.ctrl.s.vec3(vr::B_HAT)[2];
+    let v40 = l.ctrl.real(vr::V_LYAP);
+    let b3 = l.ctrl.store.vec3(vr::B_HAT)[2];
     println!(
         "paper gains, 40 s: V {v0:.4} -> {v40:.4}, largest V increase over a step {worst:.2e}, jumps {jumps}, \
          b_hat3 = {b3:.4}, |e_p| = {:.2e} m",
-        l.get(vr::E_P_NORM)
+        l.ctrl.real(vr::E_P_NORM)
     );
     assert!(worst <= 1e-12, "V increased by {worst}");
     assert_eq!(jumps, 0);
     assert!(v40 < 0.1 * v0);
-    assert!((b3 - 1.7).abs() < 0.1 && l.get(vr::E_P_NORM) < 0.03);
+    assert!((b3 - 1.7).abs() < 0.1 && l.ctrl.real(vr::E_P_NORM) < 0.03);
 }
 
 fn rz(a: f64) -> [[f64; 3]; 3] {
@@ -223,22 +112,23 @@ fn closed_loop_recovers_from_upside_down_and_jumps_lower_v() {
                 true_values(s);
                 s.integer[vr::Q0 as usize] = q0;
             },
-        );
-        let init_jumps = l.get(vr::JUMPS);
+        )
+        .unwrap();
+        let init_jumps = l.ctrl.real(vr::JUMPS);
         let mut t_rec = f64::NAN;
         let (worst, jumps) = run_checking_v(&mut l, 10_000, 1e-3, |t, l| {
-            if t_rec.is_nan() && l.get(vr::Q_LOGIC) * l.get(vr::ETA) > 0.99 {
+            if t_rec.is_nan() && l.ctrl.real(vr::Q_LOGIC) * l.ctrl.real(vr::ETA) > 0.99 {
                 t_rec = t;
             }
         });
         println!(
             "{name}: jumps at initialization {init_jumps}, in flight {jumps}, q = {}, q eta > 0.99 from {t_rec:.3} s, \
              largest flow V increase {worst:.2e}, |e_p(10 s)| = {:.3} m",
-            l.get(vr::Q_LOGIC),
-            l.get(vr::E_P_NORM)
+            l.ctrl.real(vr::Q_LOGIC),
+            l.ctrl.real(vr::E_P_NORM)
         );
         assert!(init_jumps + jumps as f64 <= 1.0);
-        assert!(worst <= 1e-12 && t_rec < 1.0 && l.get(vr::E_P_NORM) < 0.2);
+        assert!(worst <= 1e-12 && t_rec < 1.0 && l.ctrl.real(vr::E_P_NORM) < 0.2);
         if q0 == -1 && name.starts_with("120") {
             assert_eq!(init_jumps, 1.0, "eta(0) = 0.5 with q0 = -1 lies in the jump set");
         }
@@ -544,13 +434,13 @@ fn gain_condition_36_is_checked_at_initialization() {
     let p = Params::paper();
     let (lhs, c) = p.gain_condition(0.125);
     assert!((lhs - 13.2).abs() < 1e-12 && (c - (1.4 * (9.81 - 0.125) - 0.3)).abs() < 1e-12 && lhs < c);
-    assert!(Sim::<HybridAdaptive>::new(|_| {}, |_| {}).is_ok());
-    let err = Sim::<HybridAdaptive>::new(|s| s.real[vr::K as usize + 2] = 3.4, |_| {}).err();
+    assert!(Local::<HybridAdaptive>::new(|_| {}).is_ok());
+    let err = Local::<HybridAdaptive>::new(|s| s.real[vr::K as usize + 2] = 3.4).err();
     match err {
         Some(ModelError::Error(m)) => assert!(m.contains("eq. 36"), "{m}"),
         other => panic!("expected ModelError::Error, got {other:?}"),
     }
-    let err = Sim::<HybridAdaptive>::new(|s| s.real[vr::B_MIN as usize + 2] = -14.0, |_| {}).err();
+    let err = Local::<HybridAdaptive>::new(|s| s.real[vr::B_MIN as usize + 2] = -14.0).err();
     assert!(matches!(err, Some(ModelError::Error(m)) if m.contains("eq. 10")));
 }
 
@@ -560,24 +450,25 @@ fn save_load_restores_the_controller_state() {
         paper_plant,
         |s| s.integer[reference::vr::TRAJECTORY as usize] = 3,
         true_values,
-    );
+    )
+    .unwrap();
     let h = 1e-3;
-    for i in 0..500 {
-        l.step(i as f64 * h, h);
+    for _ in 0..500 {
+        l.step(h).unwrap();
     }
     let mut w = StateWriter::new();
-    l.ctrl.m.save(&mut w);
+    l.ctrl.model.save(&mut w);
     let bytes = w.into_bytes();
-    let saved = l.ctrl.m.state();
-    let store = l.ctrl.s.clone();
-    for i in 500..700 {
-        l.step(i as f64 * h, h);
+    let saved = l.ctrl.model.state();
+    let store = l.ctrl.store.clone();
+    for _ in 500..700 {
+        l.step(h).unwrap();
     }
-    assert_ne!(l.ctrl.m.state(), saved);
-    l.ctrl.m.load(&mut StateReader::new(&bytes)).unwrap();
-    assert_eq!(l.ctrl.m.state(), saved);
-    l.ctrl.s = store;
-    let f0 = l.ctrl.s.real[vr::F as usize];
-    l.ctrl.m.outputs(&mut l.ctrl.s, 0.5);
-    assert_eq!(l.ctrl.s.real[vr::F as usize], f0);
+    assert_ne!(l.ctrl.model.state(), saved);
+    l.ctrl.model.load(&mut StateReader::new(&bytes)).unwrap();
+    assert_eq!(l.ctrl.model.state(), saved);
+    l.ctrl.store = store;
+    let f0 = l.ctrl.store.real[vr::F as usize];
+    l.ctrl.model.outputs(&mut l.ctrl.store, 0.5);
+    assert_eq!(l.ctrl.store.real[vr::F as usize], f0);
 }

@@ -4,6 +4,7 @@
 
 use crate::law::Params;
 use fmu_export::{Variable, matrix3, vector};
+use multirotor::signals::{AXES, BODY, FlatVrs, StateVrs, YawVrs, matrix_names, names};
 
 /// Value references (per base type).
 pub mod vr {
@@ -62,20 +63,13 @@ pub mod vr {
     pub const Q0: u32 = 0;
 }
 
-const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
-const BODY: [&str; 3] = ["forward (body x)", "right (body y)", "down (body z)"];
-
-fn names(base: &str, n: usize) -> Vec<String> {
-    (1..=n).map(|i| format!("{base}[{i}]")).collect()
-}
-
 /// Every input name (each output depends on all of them: the law is direct feedthrough).
 fn all_inputs() -> Vec<String> {
     let mut v = Vec::new();
     for b in ["p", "v"] {
         v.extend(names(b, 3));
     }
-    v.extend((1..=3).flat_map(|i| (1..=3).map(move |j| format!("R[{i},{j}]"))));
+    v.extend(matrix_names("R"));
     for b in ["omega", "p_d", "v_d", "a_d", "j_d", "s_d"] {
         v.extend(names(b, 3));
     }
@@ -271,48 +265,9 @@ pub fn table() -> Vec<Variable> {
         .min(-1.0)
         .max(1.0),
     );
-    let inp = |vr: u32, base: &str, what: &str, unit: &'static str, axes: [&str; 3]| {
-        vector(vr, base, 3, move |r, n, i| {
-            Variable::input(r, n, &format!("{what}, {}", axes[i]), 0.0).unit(unit)
-        })
-    };
-    t.extend(inp(P, "p", "Measured position, world frame NED", "m", AXES));
-    t.extend(inp(V, "v", "Measured velocity, world frame NED", "m/s", AXES));
-    t.extend(matrix3(R, "R", |r, n, i, j| {
-        Variable::input(
-            r,
-            n,
-            &format!(
-                "Measured attitude (world from body, FRD body), row {} column {}",
-                i + 1,
-                j + 1
-            ),
-            if i == j { 1.0 } else { 0.0 },
-        )
-    }));
-    t.extend(inp(
-        OMEGA,
-        "omega",
-        "Measured angular velocity, body frame FRD",
-        "rad/s",
-        BODY,
-    ));
-    t.extend(inp(P_D, "p_d", "Desired position, NED", "m", AXES));
-    t.extend(inp(V_D, "v_d", "Desired velocity, NED", "m/s", AXES));
-    t.extend(inp(A_D, "a_d", "Desired acceleration, NED", "m/s2", AXES));
-    t.extend(inp(J_D, "j_d", "Desired jerk, NED", "m/s3", AXES));
-    t.extend(inp(S_D, "s_d", "Desired snap, NED", "m/s4", AXES));
-    t.push(
-        Variable::input(
-            PSI_D,
-            "psi_d",
-            "Desired heading psi_d (nu_d = (cos, sin), from north towards east)",
-            0.0,
-        )
-        .unit("rad"),
-    );
-    t.push(Variable::input(PSI_D_DOT, "psi_d_dot", "Desired heading rate", 0.0).unit("rad/s"));
-    t.push(Variable::input(PSI_D_DDOT, "psi_d_ddot", "Desired heading acceleration", 0.0).unit("rad/s2"));
+    t.extend(StateVrs::new(P, V, R, OMEGA).inputs());
+    t.extend(FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs());
+    t.extend(YawVrs::new(PSI_D, PSI_D_DOT, PSI_D_DDOT).inputs());
     let dep = all_inputs();
     let out = |vr: u32, name: &str, what: &str| Variable::output(vr, name, what).feedthrough(&dep);
     t.push(out(F, "f", "Thrust f = |u| along -body z (eq. 32)").unit("N"));

@@ -4,8 +4,9 @@
 
 use super::*;
 use fmu_export::Model;
+use fmu_export::local::{ClosedLoop, Links, Local};
+use fmu_export::{ModelError, Table};
 use hierarchical::law::{Estimate, Memory, Reference, State, at_rest, control};
-use hierarchical::sim::{Sim, check_feedthrough, copy};
 use hierarchical::{FeedbackLinearization, FlGains, differentiator};
 use multirotor::Multirotor;
 use plant_physics::{rpy, so3};
@@ -63,11 +64,11 @@ fn hover_and_straight_line_give_m_g_and_zero_torque() {
             out.tau
         );
     }
-    let mut m = Sim::<Passivity>::new(|_| {}, |_| {}).unwrap();
-    m.m.outputs(&mut m.s, 0.0);
+    let mut m = Local::<Passivity>::new(|_| {}).unwrap();
+    m.model.outputs(&mut m.store, 0.0);
     assert_eq!(m.get("f"), 4.34 * 9.81);
-    assert_eq!(m.s.vec3(vr::TAU), [0.0; 3]);
-    assert_eq!(m.log.worst, fmu_export::Status::Ok, "{:?}", m.log.recent);
+    assert_eq!(m.store.vec3(vr::TAU), [0.0; 3]);
+    assert_eq!(m.logger.worst, fmu_export::Status::Ok, "{:?}", m.logger.recent);
 }
 
 /// With zero attitude error (eta = eta_d, eta' = eta_d') the passivity law reduces to the
@@ -191,25 +192,26 @@ fn mirrored_inputs_give_mirrored_outputs() {
 
 #[test]
 fn declared_feedthrough_is_exact() {
-    let mut c = Sim::<Passivity>::new(|s| s.real[vr::KI as usize] = 0.5, |_| {}).unwrap();
+    let mut c = Local::<Passivity>::new(|s| s.real[vr::KI as usize] = 0.5).unwrap();
     let d = helix(0.7);
     for (k, b) in [vr::P_D, vr::V_D, vr::A_D].into_iter().enumerate() {
-        c.s.set_vec3(b, d.p[k].into());
+        c.store.set_vec3(b, d.p[k].into());
     }
-    c.s.real[vr::PSI_D as usize] = 0.3;
-    c.s.real[vr::PSI_D_DOT as usize] = 0.2;
-    c.s.real[vr::PSI_D_DDOT as usize] = -0.1;
-    c.s.set_vec3(vr::P, [0.1, 0.2, 0.3]);
-    c.s.set_vec3(vr::V, [0.3, -0.1, 0.2]);
-    c.s.set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.2, -0.3, 0.9)));
-    c.s.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
-    c.s.set_vec3(vr::F_EXT_HAT, [0.3, -0.2, 0.5]);
-    c.s.set_vec3(vr::TAU_EXT_HAT, [0.01, 0.02, -0.03]);
-    for k in 0..20 {
-        c.step(k as f64 * 1e-3, 1e-3);
+    c.store.real[vr::PSI_D as usize] = 0.3;
+    c.store.real[vr::PSI_D_DOT as usize] = 0.2;
+    c.store.real[vr::PSI_D_DDOT as usize] = -0.1;
+    c.store.set_vec3(vr::P, [0.1, 0.2, 0.3]);
+    c.store.set_vec3(vr::V, [0.3, -0.1, 0.2]);
+    c.store
+        .set_mat3(vr::R, rows(&so3::rotation_from_euler_zyx(0.2, -0.3, 0.9)));
+    c.store.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
+    c.store.set_vec3(vr::F_EXT_HAT, [0.3, -0.2, 0.5]);
+    c.store.set_vec3(vr::TAU_EXT_HAT, [0.01, 0.02, -0.03]);
+    for _ in 0..20 {
+        c.step(1e-3).unwrap();
     }
-    c.m.outputs(&mut c.s, 0.02);
-    check_feedthrough(c, 0.02, &[]);
+    c.model.outputs(&mut c.store, 0.02);
+    c.check_feedthrough(&["w_cmd"]);
 }
 
 #[test]
@@ -226,34 +228,23 @@ fn gain_conditions_are_checked_at_initialization() {
         (Box::new(|s| s.real[vr::KI as usize] = 40.0), "not Hurwitz"),
     ];
     for (set, what) in refused {
-        let e = Sim::<Passivity>::new(|s| set(s), |_| {}).expect_err("refused");
+        let e = Local::<Passivity>::new(|s| set(s)).expect_err("refused");
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
     // an estimator slower than the position loop
-    let c = Sim::<Passivity>::new(|s| s.real[pvr::ESTIMATOR_BANDWIDTH as usize] = 2.0, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning);
-    assert!(
-        c.log
-            .recent
-            .iter()
-            .any(|m| m.contains("faster than the closed-loop linear")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<Passivity>::new(|s| s.real[pvr::ESTIMATOR_BANDWIDTH as usize] = 2.0).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning);
+    c.assert_logged("faster than the closed-loop linear");
     // not checked with 0
-    let c = Sim::<Passivity>::new(|s| s.real[pvr::ESTIMATOR_BANDWIDTH as usize] = 0.0, |_| {}).unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Ok);
+    let c = Local::<Passivity>::new(|s| s.real[pvr::ESTIMATOR_BANDWIDTH as usize] = 0.0).unwrap();
+    assert_eq!(c.logger.worst, fmu_export::Status::Ok);
     // K_o != sigma D_o is reported
-    let c = Sim::<Passivity>::new(|s| s.real[pvr::K_O as usize] = 30.0, |_| {}).unwrap();
-    assert!(
-        c.log.recent.iter().any(|m| m.contains("common choice")),
-        "{:?}",
-        c.log.recent
-    );
+    let c = Local::<Passivity>::new(|s| s.real[pvr::K_O as usize] = 30.0).unwrap();
+    c.assert_logged("common choice");
     // a differentiator slower than the attitude loop
-    let c = Sim::<Passivity>::new(|s| s.real[vr::OMEGA_F as usize] = 12.0, |_| {}).unwrap();
+    let c = Local::<Passivity>::new(|s| s.real[vr::OMEGA_F as usize] = 12.0).unwrap();
     assert!(
-        c.log
+        c.logger
             .recent
             .iter()
             .any(|m| m.contains("differentiator natural frequency"))
@@ -266,23 +257,27 @@ fn gain_conditions_are_checked_at_initialization() {
 /// Parameters of the estimator, or no estimator.
 type EstimatorSetup = Option<Box<dyn FnOnce(&mut Store)>>;
 
-/// Plant, reference, estimator and the passivity controller (the estimator optional).
-struct Loop {
-    plant: Sim<Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<Passivity>,
-    est: Option<Sim<WrenchEstimator>>,
-    links: Links,
+/// The estimator in the loop: what it reads from the plant and the controller, what it feeds
+/// back to the controller.
+struct Estimator {
+    model: Local<WrenchEstimator>,
+    from_plant: Links,
+    from_ctrl: Links,
+    to_ctrl: Links,
 }
 
-#[derive(Default)]
-struct Links {
-    p2c: Vec<(usize, usize)>,
-    r2c: Vec<(usize, usize)>,
-    c2p: Vec<(usize, usize)>,
-    p2e: Vec<(usize, usize)>,
-    c2e: Vec<(usize, usize)>,
-    e2c: Vec<(usize, usize)>,
+/// Plant, reference and the passivity controller, with the estimator between plant and
+/// controller (optional).
+struct Loop {
+    inner: ClosedLoop<Multirotor, reference::Reference, Passivity>,
+    est: Option<Estimator>,
+}
+
+impl std::ops::Deref for Loop {
+    type Target = ClosedLoop<Multirotor, reference::Reference, Passivity>;
+    fn deref(&self) -> &Self::Target {
+        &self.inner
+    }
 }
 
 impl Loop {
@@ -292,80 +287,52 @@ impl Loop {
         ctrl: impl FnOnce(&mut Store),
         est: EstimatorSetup,
     ) -> Loop {
-        let plant = Sim::<Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dc = Sim::<Passivity>::new(|_| {}, |_| {}).unwrap();
-        let de = Sim::<WrenchEstimator>::new(|_| {}, |_| {}).unwrap();
-        let mut l = Links {
-            p2c: plant.links(&dc),
-            r2c: reference.links(&dc),
-            p2e: plant.links(&de),
-            e2c: de.links(&dc),
-            ..Links::default()
-        };
-        assert_eq!(l.e2c.len(), 6, "f_ext_hat, tau_ext_hat");
-        let ctrl = Sim::<Passivity>::new(ctrl, |s| {
-            for &(a, b) in &l.p2c {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &l.r2c {
-                s.real[b] = reference.s.real[a];
-            }
-        })
-        .unwrap();
+        let inner = ClosedLoop::new(plant, reference, ctrl).unwrap();
+        let table = Table::new(WrenchEstimator::variables()).unwrap();
+        let to_ctrl = Links::by_name(&table, &inner.ctrl.table);
+        assert_eq!(to_ctrl.len(), 6, "f_ext_hat, tau_ext_hat");
+        let (from_plant, from_ctrl) = (
+            Links::by_name(&inner.plant.table, &table),
+            Links::by_name(&inner.ctrl.table, &table),
+        );
         // the estimator reads the plant and the controller's initial command (its estimate
         // starts at zero, as the controller's estimate inputs do)
-        l.c2e = ctrl.links(&de);
         let est = est.map(|set| {
-            Sim::<WrenchEstimator>::new(set, |s| {
-                for &(a, b) in &l.p2e {
-                    s.real[b] = plant.s.real[a];
-                }
-                for &(a, b) in &l.c2e {
-                    s.real[b] = ctrl.s.real[a];
-                }
+            let mut model = Local::new(|s| {
+                set(s);
+                from_plant.copy(&inner.plant.store, s);
+                from_ctrl.copy(&inner.ctrl.store, s);
             })
-            .unwrap()
+            .unwrap();
+            // the master's exchange after initialization evaluates the outputs at t = 0
+            model.refresh();
+            Estimator {
+                model,
+                from_plant,
+                from_ctrl,
+                to_ctrl,
+            }
         });
-        l.c2p = ctrl.links(&plant);
-        let mut lp = Loop {
-            plant,
-            reference,
-            ctrl,
-            est,
-            links: l,
-        };
-        // the master's exchange after initialization evaluates the outputs at t = 0
-        lp.ctrl.m.outputs(&mut lp.ctrl.s, 0.0);
-        if let Some(e) = &mut lp.est {
-            e.m.outputs(&mut e.s, 0.0);
-        }
-        copy(&lp.ctrl, &mut lp.plant, &lp.links.c2p);
-        lp
+        Loop { inner, est }
     }
 
-    fn step(&mut self, t: f64, h: f64) {
-        let l = &self.links;
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
+    /// One Jacobi step: the estimator steps with the values of the step's start and its new
+    /// estimate reaches the controller with the plant's new outputs.
+    fn step(&mut self, h: f64) -> Result<(), ModelError> {
+        let est = &mut self.est;
+        self.inner.step_with(h, |plant, ctrl| {
+            if let Some(e) = est {
+                e.model.step(h)?;
+                e.from_plant.copy(&plant.store, &mut e.model.store);
+                e.model.refresh();
+                e.to_ctrl.copy(&e.model.store, &mut ctrl.store);
+            }
+            Ok(())
+        })?;
         if let Some(e) = &mut self.est {
-            e.step(t, h);
+            e.from_ctrl.copy(&self.inner.ctrl.store, &mut e.model.store);
         }
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        self.reference.m.outputs(&mut self.reference.s, t + h);
-        if let Some(e) = &mut self.est {
-            copy(&self.plant, e, &l.p2e);
-            e.m.outputs(&mut e.s, t + h);
-            copy(e, &mut self.ctrl, &l.e2c);
-        }
-        copy(&self.plant, &mut self.ctrl, &l.p2c);
-        copy(&self.reference, &mut self.ctrl, &l.r2c);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &l.c2p);
-        if let Some(e) = &mut self.est {
-            copy(&self.ctrl, e, &l.c2e);
-        }
+        Ok(())
     }
 }
 
@@ -392,10 +359,10 @@ fn yaw_step_follows_the_closed_loop_mass_damper_spring() {
     let h = 1e-3;
     let mut worst: f64 = 0.0;
     for k in 0..1000 {
-        l.step(k as f64 * h, h);
+        l.step(h).unwrap();
         let t = (k + 1) as f64 * h;
         let exact = e0 * (-alpha * t).exp() * ((wd * t).cos() + alpha / wd * (wd * t).sin());
-        worst = worst.max((l.ctrl.get3(vr::E_ETA).z - exact).abs());
+        worst = worst.max((Vector3::from(l.ctrl.vec3(vr::E_ETA)).z - exact).abs());
     }
     println!(
         "yaw step of {e0} rad: roots of s^2 + {a1:.1} s + {a0:.1}; worst deviation from the closed form {worst:.2e} rad"
@@ -424,10 +391,10 @@ fn wind_is_rejected_with_the_estimator() {
         |_| {},
         None,
     );
-    for k in 0..20_000 {
-        no_est.step(k as f64 * h, h);
+    for _ in 0..20_000 {
+        no_est.step(h).unwrap();
     }
-    let offset = no_est.ctrl.get3(vr::E_P);
+    let offset = Vector3::from(no_est.ctrl.vec3(vr::E_P));
     let predicted = Vector3::from(b) / (4.34 * hierarchical::vars::DEFAULT_KP);
     println!("force b without estimator: hover offset {offset:?} m, closed form b/(m kp) = {predicted:?} m");
     assert!((offset - predicted).norm() < 1e-6);
@@ -441,12 +408,13 @@ fn wind_is_rejected_with_the_estimator() {
     let (mut t_f, mut t_tau) = (None, None);
     let mut max_e: f64 = 0.0;
     for k in 0..10_000 {
-        l.step(k as f64 * h, h);
+        l.step(h).unwrap();
         let t = (k + 1) as f64 * h;
-        let e = l.est.as_ref().unwrap();
-        let ef = (e.get3(wrench_estimator::vr::F_EXT_HAT) - Vector3::from(b)).norm() / Vector3::from(b).norm();
-        let et =
-            (e.get3(wrench_estimator::vr::TAU_EXT_HAT) - Vector3::from(theta)).norm() / Vector3::from(theta).norm();
+        let e = &l.est.as_ref().unwrap().model;
+        let ef = (Vector3::from(e.vec3(wrench_estimator::vr::F_EXT_HAT)) - Vector3::from(b)).norm()
+            / Vector3::from(b).norm();
+        let et = (Vector3::from(e.vec3(wrench_estimator::vr::TAU_EXT_HAT)) - Vector3::from(theta)).norm()
+            / Vector3::from(theta).norm();
         if ef < 0.01 && t_f.is_none() {
             t_f = Some(t);
         }
@@ -455,12 +423,12 @@ fn wind_is_rejected_with_the_estimator() {
         }
         max_e = max_e.max(l.ctrl.get("e_p_norm"));
     }
-    let e = l.est.as_ref().unwrap();
+    let e = &l.est.as_ref().unwrap().model;
     let (ef, et) = (
-        (e.get3(wrench_estimator::vr::F_EXT_HAT) - Vector3::from(b)).norm(),
-        (e.get3(wrench_estimator::vr::TAU_EXT_HAT) - Vector3::from(theta)).norm(),
+        (Vector3::from(e.vec3(wrench_estimator::vr::F_EXT_HAT)) - Vector3::from(b)).norm(),
+        (Vector3::from(e.vec3(wrench_estimator::vr::TAU_EXT_HAT)) - Vector3::from(theta)).norm(),
     );
-    let (ep, eeta) = (l.ctrl.get("e_p_norm"), l.ctrl.get3(vr::E_ETA).norm());
+    let (ep, eeta) = (l.ctrl.get("e_p_norm"), Vector3::from(l.ctrl.vec3(vr::E_ETA)).norm());
     println!(
         "wind with estimator (K = 10, 20 rad/s): estimates within 1 % from t = {t_f:?} s (force) and {t_tau:?} s \
          (torque); at 10 s |f_hat - b| = {ef:.2e} N, |tau_hat - theta| = {et:.2e} N m, |e_p| = {ep:.2e} m (max \
@@ -493,7 +461,7 @@ fn helix_with_wind_and_estimator() {
     let h = 1e-3;
     let (mut max_5, mut max_10): (f64, f64) = (0.0, 0.0);
     for k in 0..15_000 {
-        l.step(k as f64 * h, h);
+        l.step(h).unwrap();
         let t = (k + 1) as f64 * h;
         let e = l.ctrl.get("e_p_norm");
         if t >= 5.0 {

@@ -6,8 +6,9 @@ use super::*;
 use law::{Params, Reference, State, actuation, attitude, control};
 use plant_physics::{RigidBody, RigidBodyState, Wrench, elliptic, so3};
 
-type Ctrl = fmu_export::local::Local<TailsitterGeometric>;
-type Plant = fmu_export::local::Local<tailsitter::Tailsitter>;
+use fmu_export::local::{ClosedLoop, Local};
+
+type Ctrl = Local<TailsitterGeometric>;
 
 // ---------------------------------------------------------------------------------------
 // helpers
@@ -583,57 +584,8 @@ fn gain_conditions_are_reported_at_initialization() {
 // ---------------------------------------------------------------------------------------
 // closed loops with the plant FMU model
 
-/// Plant and controller stepped together (Jacobi, as tern does by default).
-struct Loop {
-    plant: Plant,
-    ctrl: Ctrl,
-}
-
-fn plant_to_ctrl(p: &Plant, c: &mut Ctrl) {
-    use tailsitter::vr as pv;
-    p.copy_to(pv::P, c, vr::P, 3);
-    p.copy_to(pv::V, c, vr::V, 3);
-    p.copy_to(pv::R, c, vr::R, 9);
-    p.copy_to(pv::OMEGA, c, vr::OMEGA, 3);
-}
-
-fn ctrl_to_plant(c: &Ctrl, p: &mut Plant) {
-    use tailsitter::vr as pv;
-    c.copy_to(vr::F, p, pv::F, 3);
-    c.copy_to(vr::TAU, p, pv::TAU, 1);
-}
-
-impl Loop {
-    /// Plant initialized first; its outputs are the controller's inputs at initialization.
-    fn new(plant: impl FnOnce(&mut Store), ctrl: impl FnOnce(&mut Store)) -> Loop {
-        let plant = Plant::new(plant).unwrap();
-        let ctrl = Ctrl::new(|s| {
-            use tailsitter::vr as pv;
-            for (a, b, n) in [
-                (pv::P, vr::P, 3),
-                (pv::V, vr::V, 3),
-                (pv::R, vr::R, 9),
-                (pv::OMEGA, vr::OMEGA, 3),
-            ] {
-                s.real[b as usize..(b + n) as usize].copy_from_slice(&plant.store.real[a as usize..(a + n) as usize]);
-            }
-            ctrl(s);
-        })
-        .unwrap();
-        let mut l = Loop { plant, ctrl };
-        ctrl_to_plant(&l.ctrl, &mut l.plant);
-        l.plant.refresh();
-        l
-    }
-    fn step(&mut self, h: f64) {
-        self.plant.step(h).unwrap();
-        self.ctrl.step(h).unwrap();
-        plant_to_ctrl(&self.plant, &mut self.ctrl);
-        self.ctrl.refresh();
-        ctrl_to_plant(&self.ctrl, &mut self.plant);
-        self.plant.refresh();
-    }
-}
+/// Plant, reference and controller stepped together (Jacobi, as tern does by default).
+type Loop<R> = ClosedLoop<tailsitter::Tailsitter, R, TailsitterGeometric>;
 
 /// Least-squares slope of ln(e) over the samples (t, e).
 fn log_slope(s: &[(f64, f64)]) -> f64 {
@@ -662,14 +614,20 @@ fn closed_loop_recovers_from_near_inverted_with_exponential_position_convergence
     let tilt = so3::rotation_about_axis(&q_d0.cross(&Vector3::y()), 8f64.to_radians());
     let u = tilt * q_d0;
     let r0 = so3::rotation_about_axis(&Vector3::z().cross(&u), Vector3::z().dot(&u).acos());
-    let mut l = Loop::new(
+    let mut l = Loop::<reference::Reference>::new(
         |s| {
             s.set_vec3(pv::P0, [0.0, 0.0, -10.0]);
             s.set_mat3(pv::R0, rows(&r0));
             s.set_vec3(pv::OMEGA0, [0.0, 0.0, 3.0]);
         },
-        |s| s.set_vec3(vr::P_D, target),
-    );
+        |s| {
+            s.integer[reference::vr::TRAJECTORY as usize] = 0;
+            s.set_vec3(reference::vr::P_SET, target);
+        },
+        |_| {},
+    )
+    .unwrap();
+    assert_eq!(l.link_counts(), [3 + 3 + 9 + 3, 5 * 3, 3 + 1]);
     let psi0 = l.ctrl.real(vr::PSI);
     assert!(psi0 > 1.85, "starts near the antipode: Psi(0) = {psi0}");
     let log: Vec<_> = l.ctrl.logger.recent.iter().cloned().collect();
@@ -683,7 +641,7 @@ fn closed_loop_recovers_from_near_inverted_with_exponential_position_convergence
     let mut angle_clipped_after = None;
     let mut psi_clipped: f64 = 2.0;
     for _ in 0..10_000 {
-        l.step(h);
+        l.step(h).unwrap();
         let t = l.ctrl.time;
         psi_max = psi_max.max(l.ctrl.real(vr::PSI));
         let v = l.ctrl.real(vr::V_LYAP);
@@ -751,19 +709,18 @@ fn closed_loop_tracks_a_fast_figure_eight_up_to_the_sampled_data_error() {
     .unwrap();
     let mut worst = Vec::new();
     for h in [1e-3, 5e-4] {
-        let mut l = Loop::new(|s| s.set_vec3(tailsitter::vr::P0, [0.0, 0.0, -2.0]), |_| {});
+        // the figure_eight model's defaults are this figure
+        let mut l = Loop::<figure_eight::FigureEight>::new(
+            |s| s.set_vec3(tailsitter::vr::P0, [0.0, 0.0, -2.0]),
+            |_| {},
+            |_| {},
+        )
+        .unwrap();
         let mut w: f64 = 0.0;
         let n = ((e.t_end() + 0.5) / h).round() as usize;
         for _ in 0..n {
-            let d = e.eval(l.ctrl.time);
-            for (i, b) in [vr::P_D, vr::V_D, vr::A_D, vr::J_D, vr::S_D].into_iter().enumerate() {
-                l.ctrl.store.set_vec3(b, d[i].into());
-            }
-            l.ctrl.refresh();
-            ctrl_to_plant(&l.ctrl, &mut l.plant);
-            l.plant.refresh();
             w = w.max(l.ctrl.real(vr::E_Y_NORM)).max(l.ctrl.real(vr::E_P_NORM));
-            l.step(h);
+            l.step(h).unwrap();
         }
         worst.push(w);
     }

@@ -2,7 +2,8 @@
 //! they are the interface that scenarios and users rely on. Input names equal the output
 //! names of the `tailsitter` and `reference` FMUs, output names equal the `tailsitter` inputs.
 
-use fmu_export::{Variable, matrix3, vector};
+use fmu_export::{Variable, vector};
+use multirotor::signals::{AXES, FlatVrs, StateVrs, matrix_names, names};
 
 /// Value references (per base type).
 pub mod vr {
@@ -68,7 +69,6 @@ pub mod vr {
     pub const ANTIPODAL: u32 = 1;
 }
 
-const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
 const BODY: [&str; 3] = ["forward (body x)", "right (body y)", "down (body z, the symmetry axis)"];
 
 /// Default parameters (see the documentation for the reasoning).
@@ -113,16 +113,6 @@ pub mod defaults {
     pub const K3: f64 = 0.05;
     /// k4.
     pub const K4: f64 = 1e-6;
-}
-
-fn names(base: &str, n: usize) -> Vec<String> {
-    (1..=n).map(|i| format!("{base}[{i}]")).collect()
-}
-
-fn matrix_names(base: &str) -> Vec<String> {
-    (1..=3)
-        .flat_map(|i| (1..=3).map(move |j| format!("{base}[{i},{j}]")))
-        .collect()
 }
 
 /// The inputs each output depends on (the law is stateless: all direct feedthrough).
@@ -308,47 +298,8 @@ pub fn table() -> Vec<Variable> {
     ));
 
     // inputs: the plant's outputs
-    t.extend(vector(P, "p", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured position of the centre of mass, NED, {}", AXES[i]),
-            0.0,
-        )
-        .unit("m")
-    }));
-    t.extend(vector(V, "v", 3, |vr, n, i| {
-        Variable::input(vr, n, &format!("Measured velocity, NED, {}", AXES[i]), 0.0).unit("m/s")
-    }));
-    t.extend(matrix3(R, "R", |vr, n, i, j| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured attitude world_from_body, element ({},{})", i + 1, j + 1),
-            if i == j { 1.0 } else { 0.0 },
-        )
-    }));
-    t.extend(vector(OMEGA, "omega", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Measured angular velocity, body frame, {}", BODY[i]),
-            0.0,
-        )
-        .unit("rad/s")
-    }));
-    let refs: [(u32, &str, &str, &str); 5] = [
-        (P_D, "p_d", "Desired position (see reference_point)", "m"),
-        (V_D, "v_d", "Desired velocity", "m/s"),
-        (A_D, "a_d", "Desired acceleration", "m/s2"),
-        (J_D, "j_d", "Desired jerk", "m/s3"),
-        (S_D, "s_d", "Desired snap", "m/s4"),
-    ];
-    for (base, name, what, unit) in refs {
-        t.extend(vector(base, name, 3, |vr, n, i| {
-            Variable::input(vr, n, &format!("{what}, NED, {}", AXES[i]), 0.0).unit(unit)
-        }));
-    }
+    t.extend(StateVrs::new(P, V, R, OMEGA).inputs());
+    t.extend(FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs());
 
     // outputs
     let dp = Deps::new();

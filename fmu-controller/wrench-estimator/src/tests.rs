@@ -4,8 +4,9 @@
 //! of the start of the step).
 
 use super::*;
+use fmu_export::Table;
+use fmu_export::local::{ClosedLoop, Links, Local};
 use fmu_export::{Logger, Model};
-use hierarchical::sim::{Sim, check_feedthrough, copy};
 use multirotor::Multirotor;
 
 const M: f64 = 4.34;
@@ -13,68 +14,54 @@ const G: f64 = 9.81;
 
 /// Plant and estimator; the applied thrust and torque are set on both.
 struct Open {
-    plant: Sim<Multirotor>,
-    est: Sim<WrenchEstimator>,
-    links: Vec<(usize, usize)>,
+    plant: Local<Multirotor>,
+    est: Local<WrenchEstimator>,
+    links: Links,
 }
 
 impl Open {
     fn new(plant: impl FnOnce(&mut Store), est: impl FnOnce(&mut Store), f: f64, tau: [f64; 3]) -> Open {
-        let plant = Sim::<Multirotor>::new(
-            |s| {
-                plant(s);
-                s.real[multirotor::vr::F as usize] = f;
-                s.set_vec3(multirotor::vr::TAU, tau);
-            },
-            |_| {},
-        )
+        let plant = Local::<Multirotor>::new(|s| {
+            plant(s);
+            s.real[multirotor::vr::F as usize] = f;
+            s.set_vec3(multirotor::vr::TAU, tau);
+        })
         .unwrap();
-        let dummy = Sim::<WrenchEstimator>::new(|_| {}, |_| {}).unwrap();
-        let links = plant.links(&dummy);
+        let links = Links::by_name(&plant.table, &Table::new(WrenchEstimator::variables()).unwrap());
         assert_eq!(links.len(), 3 + 9 + 3, "v, R, omega");
-        let est = Sim::<WrenchEstimator>::new(
-            |s| {
-                est(s);
-                s.real[vr::F as usize] = f;
-                s.set_vec3(vr::TAU, tau);
-            },
-            |s| {
-                for &(a, b) in &links {
-                    s.real[b] = plant.s.real[a];
-                }
-            },
-        )
+        let mut est = Local::<WrenchEstimator>::new(|s| {
+            est(s);
+            s.real[vr::F as usize] = f;
+            s.set_vec3(vr::TAU, tau);
+            links.copy(&plant.store, s);
+        })
         .unwrap();
-        let mut l = Open { plant, est, links };
         // the master's exchange after initialization evaluates the outputs at t = 0
-        l.est.m.outputs(&mut l.est.s, 0.0);
-        l
+        est.refresh();
+        Open { plant, est, links }
     }
 
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.est.step(t, h);
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        copy(&self.plant, &mut self.est, &self.links);
-        self.est.m.outputs(&mut self.est.s, t + h);
+    fn step(&mut self, h: f64) {
+        self.plant.step(h).unwrap();
+        self.est.step(h).unwrap();
+        self.links.copy(&self.plant.store, &mut self.est.store);
+        self.est.refresh();
     }
 
     /// The Gauss-Seidel sweep with the plant first: the estimator steps with the plant state
     /// of the end of the step (and the applied wrench of its start), then the exchange.
-    fn step_gauss_seidel(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        copy(&self.plant, &mut self.est, &self.links);
-        self.est.step(t, h);
-        self.est.m.outputs(&mut self.est.s, t + h);
+    fn step_gauss_seidel(&mut self, h: f64) {
+        self.plant.step(h).unwrap();
+        self.links.copy(&self.plant.store, &mut self.est.store);
+        self.est.step(h).unwrap();
     }
 
     fn f_hat(&self) -> Vector3<f64> {
-        self.est.get3(vr::F_EXT_HAT)
+        Vector3::from(self.est.vec3(vr::F_EXT_HAT))
     }
 
     fn tau_hat(&self) -> Vector3<f64> {
-        self.est.get3(vr::TAU_EXT_HAT)
+        Vector3::from(self.est.vec3(vr::TAU_EXT_HAT))
     }
 }
 
@@ -104,9 +91,9 @@ fn first_order_estimate_is_the_exponential_with_gain_k() {
         for k in 0..1000 {
             let t = (k + 1) as f64 * h;
             if gauss_seidel {
-                l.step_gauss_seidel(k as f64 * h, h);
+                l.step_gauss_seidel(h);
             } else {
-                l.step(k as f64 * h, h);
+                l.step(h);
             }
             let ef = (l.f_hat() - b * (1.0 - (-10.0 * t).exp())).norm();
             let et = (l.tau_hat() - theta * (1.0 - (-20.0 * t).exp())).norm();
@@ -232,12 +219,12 @@ fn higher_orders_follow_the_step_response_of_g() {
             M * G,
             [0.0; 3],
         );
-        let cfg = Config::from_store(&l.est.s).unwrap();
+        let cfg = Config::from_store(&l.est.store).unwrap();
         let c = filter::coefficients_from_gains(&cfg.force.k);
         let reference = reference_step(&c, n as f64 * h, h);
         let mut worst: f64 = 0.0;
         for (k, &y_ode) in reference.iter().enumerate() {
-            l.step(k as f64 * h, h);
+            l.step(h);
             let t = (k + 1) as f64 * h;
             let y = closed(t).unwrap_or(y_ode);
             worst = worst.max((l.f_hat() - b * y).norm() / b.norm());
@@ -271,12 +258,12 @@ fn coordinate_free_estimate_holds_while_tumbling() {
     let h = 1e-3;
     let (mut wt, mut wf): (f64, f64) = (0.0, 0.0);
     for k in 0..3000 {
-        l.step(k as f64 * h, h);
+        l.step(h);
         let t = (k + 1) as f64 * h;
         wt = wt.max((l.tau_hat() - theta * (1.0 - (-20.0 * t).exp())).norm());
         wf = wf.max((l.f_hat() - b * (1.0 - (-10.0 * t).exp())).norm());
     }
-    let w = Vector3::from(l.plant.s.vec3(multirotor::vr::OMEGA));
+    let w = Vector3::from(l.plant.store.vec3(multirotor::vr::OMEGA));
     println!(
         "tumbling at |omega| = {:.3} rad/s: worst |tau_hat - theta (1 - e^-Kt)| = {wt:.2e} N m, force {wf:.2e} N",
         w.norm()
@@ -302,8 +289,8 @@ fn no_wrench_no_estimate_from_any_initial_momentum() {
         );
         let h = 1e-3;
         let mut worst: f64 = 0.0;
-        for k in 0..500 {
-            l.step(k as f64 * h, h);
+        for _ in 0..500 {
+            l.step(h);
             worst = worst.max(l.f_hat().norm()).max(l.tau_hat().norm());
         }
         assert!(worst < 1e-12, "formulation {formulation}: {worst}");
@@ -316,15 +303,17 @@ fn no_wrench_no_estimate_from_any_initial_momentum() {
 /// Plant, reference, controller `C` and estimator (not fed back: the controller's estimate
 /// inputs, if any, are left at zero).
 struct Closed<C: Model> {
-    plant: Sim<Multirotor>,
-    reference: Sim<reference::Reference>,
-    ctrl: Sim<C>,
-    est: Sim<WrenchEstimator>,
-    p2c: Vec<(usize, usize)>,
-    r2c: Vec<(usize, usize)>,
-    c2p: Vec<(usize, usize)>,
-    p2e: Vec<(usize, usize)>,
-    c2e: Vec<(usize, usize)>,
+    inner: ClosedLoop<Multirotor, reference::Reference, C>,
+    est: Local<WrenchEstimator>,
+    from_plant: Links,
+    from_ctrl: Links,
+}
+
+impl<C: Model> std::ops::Deref for Closed<C> {
+    type Target = ClosedLoop<Multirotor, reference::Reference, C>;
+    fn deref(&self) -> &Self::Target {
+        &self.inner
+    }
 }
 
 impl<C: Model> Closed<C> {
@@ -334,62 +323,35 @@ impl<C: Model> Closed<C> {
         ctrl: impl FnOnce(&mut Store),
         est: impl FnOnce(&mut Store),
     ) -> Self {
-        let plant = Sim::<Multirotor>::new(plant, |_| {}).unwrap();
-        let reference = Sim::<reference::Reference>::new(reference, |_| {}).unwrap();
-        let dc = Sim::<C>::new(|_| {}, |_| {}).unwrap();
-        let de = Sim::<WrenchEstimator>::new(|_| {}, |_| {}).unwrap();
-        let (p2c, r2c, p2e) = (plant.links(&dc), reference.links(&dc), plant.links(&de));
-        let ctrl = Sim::<C>::new(ctrl, |s| {
-            for &(a, b) in &p2c {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &r2c {
-                s.real[b] = reference.s.real[a];
-            }
+        let inner = ClosedLoop::new(plant, reference, ctrl).unwrap();
+        let table = Table::new(WrenchEstimator::variables()).unwrap();
+        let (from_plant, from_ctrl) = (
+            Links::by_name(&inner.plant.table, &table),
+            Links::by_name(&inner.ctrl.table, &table),
+        );
+        assert_eq!(from_ctrl.len(), 4, "f, tau");
+        let mut est = Local::<WrenchEstimator>::new(|s| {
+            est(s);
+            from_plant.copy(&inner.plant.store, s);
+            from_ctrl.copy(&inner.ctrl.store, s);
         })
         .unwrap();
-        let (c2p, c2e) = (ctrl.links(&plant), ctrl.links(&de));
-        assert_eq!(c2e.len(), 4, "f, tau");
-        let est = Sim::<WrenchEstimator>::new(est, |s| {
-            for &(a, b) in &p2e {
-                s.real[b] = plant.s.real[a];
-            }
-            for &(a, b) in &c2e {
-                s.real[b] = ctrl.s.real[a];
-            }
-        })
-        .unwrap();
-        let mut l = Closed {
-            plant,
-            reference,
-            ctrl,
+        est.refresh();
+        Closed {
+            inner,
             est,
-            p2c,
-            r2c,
-            c2p,
-            p2e,
-            c2e,
-        };
-        l.ctrl.m.outputs(&mut l.ctrl.s, 0.0);
-        l.est.m.outputs(&mut l.est.s, 0.0);
-        copy(&l.ctrl, &mut l.plant, &l.c2p);
-        l
+            from_plant,
+            from_ctrl,
+        }
     }
 
-    fn step(&mut self, t: f64, h: f64) {
-        self.plant.step(t, h);
-        self.reference.step(t, h);
-        self.ctrl.step(t, h);
-        self.est.step(t, h);
-        self.plant.m.outputs(&mut self.plant.s, t + h);
-        self.reference.m.outputs(&mut self.reference.s, t + h);
-        copy(&self.plant, &mut self.ctrl, &self.p2c);
-        copy(&self.reference, &mut self.ctrl, &self.r2c);
-        self.ctrl.m.outputs(&mut self.ctrl.s, t + h);
-        copy(&self.ctrl, &mut self.plant, &self.c2p);
-        copy(&self.plant, &mut self.est, &self.p2e);
-        copy(&self.ctrl, &mut self.est, &self.c2e);
-        self.est.m.outputs(&mut self.est.s, t + h);
+    /// One Jacobi step: the estimator steps with the values of the step's start.
+    fn step(&mut self, h: f64) {
+        self.est.step(h).unwrap();
+        self.inner.step(h).unwrap();
+        self.from_plant.copy(&self.inner.plant.store, &mut self.est.store);
+        self.from_ctrl.copy(&self.inner.ctrl.store, &mut self.est.store);
+        self.est.refresh();
     }
 }
 
@@ -409,12 +371,12 @@ fn rpy_estimate_converges_in_closed_loop_hover() {
         |_| {},
     );
     let h = 1e-3;
-    for k in 0..8000 {
-        l.step(k as f64 * h, h);
+    for _ in 0..8000 {
+        l.step(h);
     }
     let (ef, et) = (
-        (l.est.get3(vr::F_EXT_HAT) - b).norm(),
-        (l.est.get3(vr::TAU_EXT_HAT) - theta).norm(),
+        (Vector3::from(l.est.vec3(vr::F_EXT_HAT)) - b).norm(),
+        (Vector3::from(l.est.vec3(vr::TAU_EXT_HAT)) - theta).norm(),
     );
     println!(
         "RPY estimator, hierarchical hover against b, theta: |f_hat - b| = {ef:.2e} N, |tau_hat - theta| = {et:.2e} N m at 8 s"
@@ -443,10 +405,10 @@ fn estimates_along_the_seed_001_helix() {
         let h = 1e-3;
         let (mut wf, mut wt): (f64, f64) = (0.0, 0.0);
         for k in 0..10_000 {
-            l.step(k as f64 * h, h);
+            l.step(h);
             if (k + 1) as f64 * h >= 3.0 {
-                wf = wf.max((l.est.get3(vr::F_EXT_HAT) - b).norm());
-                wt = wt.max((l.est.get3(vr::TAU_EXT_HAT) - theta).norm());
+                wf = wf.max((Vector3::from(l.est.vec3(vr::F_EXT_HAT)) - b).norm());
+                wt = wt.max((Vector3::from(l.est.vec3(vr::TAU_EXT_HAT)) - theta).norm());
             }
         }
         println!(
@@ -476,12 +438,12 @@ fn ground_effect_is_estimated_as_an_external_lift() {
         |_| {},
     );
     let h = 1e-3;
-    for k in 0..20_000 {
-        l.step(k as f64 * h, h);
+    for _ in 0..20_000 {
+        l.step(h);
     }
     let ratio = l.plant.get("thrust_ratio");
     let f = l.ctrl.get("f");
-    let lift = l.est.get3(vr::F_EXT_HAT);
+    let lift = Vector3::from(l.est.vec3(vr::F_EXT_HAT));
     println!(
         "ground effect at hover: ratio {ratio:.6}, commanded f = {f:.6} N, estimated external force {lift:?} N, -(ratio - 1) f = {:.6} N",
         -(ratio - 1.0) * f
@@ -535,20 +497,17 @@ fn bad_parameters_are_refused_with_their_name() {
         ),
     ];
     for (set, what) in cases {
-        let e = Sim::<WrenchEstimator>::new(|s| set(s), |_| {}).expect_err("refused");
+        let e = Local::<WrenchEstimator>::new(|s| set(s)).expect_err("refused");
         assert!(e.to_string().contains(what), "{what}: {e}");
     }
     // near gimbal lock the RPY formulation warns
     let r = plant_physics::so3::rotation_from_euler_zyx(0.0, 1.5, 0.0);
-    let c = Sim::<WrenchEstimator>::new(
-        |_| {},
-        |s| {
-            let rows: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]));
-            s.set_mat3(vr::R, rows);
-        },
-    )
+    let c = Local::<WrenchEstimator>::new(|s| {
+        let rows: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]));
+        s.set_mat3(vr::R, rows);
+    })
     .unwrap();
-    assert_eq!(c.log.worst, fmu_export::Status::Warning, "{:?}", c.log.recent);
+    assert_eq!(c.logger.worst, fmu_export::Status::Warning, "{:?}", c.logger.recent);
 }
 
 /// Every output reacts to exactly the inputs it declares (RPY formulation, mid-step; the
@@ -568,10 +527,10 @@ fn declared_feedthrough_is_exact() {
         40.0,
         [0.01, 0.02, -0.01],
     );
-    for k in 0..5 {
-        l.step(k as f64 * 1e-3, 1e-3);
+    for _ in 0..5 {
+        l.step(1e-3);
     }
-    check_feedthrough(l.est, 5e-3, &[]);
+    l.est.check_feedthrough(&[]);
 }
 
 #[test]

@@ -20,6 +20,7 @@
 
 mod doc;
 pub mod rotor_params;
+pub mod signals;
 mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
