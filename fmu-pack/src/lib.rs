@@ -54,6 +54,9 @@ pub fn all() -> Vec<Entry> {
         entry::<auv6::Auv6>("auv6_fmu"),
         entry::<auv5::Auv5Plant>("auv5_fmu"),
         entry::<auv3::Auv3>("auv3_fmu"),
+        entry::<guidance_path::PathModel>("path_fmu"),
+        entry::<sf_path_following::SfPath>("sf_path_fmu"),
+        entry::<nn_path_following::NnPath3d>("nn_path3d_fmu"),
     ]
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern 3-DOF horizontal marine craft (seed 003 sec. 3.2 and 4)" guid="{16b73732-95b1-884c-00db-c9bc662770f7}" description="Surge-sway-yaw model M nu' + C(nu) nu + D(nu) nu = tau + disturbances in the NED horizontal plane (seed 003 sections 3.2, 4.1, 4.2): the formation-paper diagonal data set by default, CyberShip II (Skjetne, Fossen, Kokotovic 2005) with full nonlinear damping as the second set; bounded body-frame and world-frame disturbance inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern 3-DOF horizontal marine craft (seed 003 sec. 3.2 and 4)" guid="{3d8aae71-62dd-b660-4a2d-00a26522f581}" description="Surge-sway-yaw model M nu' + C(nu) nu + D(nu) nu = tau + disturbances in the NED horizontal plane (seed 003 sections 3.2, 4.1, 4.2): the formation-paper diagonal data set by default, CyberShip II (Skjetne, Fossen, Kokotovic 2005) with full nonlinear damping as the second set; bounded body-frame and world-frame disturbance inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="auv3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -85,10 +85,10 @@
     <ScalarVariable name="euler0[3]" valueReference="9" description="Initial heading psi (from north towards east)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu0[1]" valueReference="10" description="Initial surge speed u" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nu0[1]" valueReference="10" description="Initial surge speed relative to the water u_r (= u without current)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu0[2]" valueReference="11" description="Initial sway speed v" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nu0[2]" valueReference="11" description="Initial sway speed relative to the water v_r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="nu0[6]" valueReference="12" description="Initial yaw rate r" causality="parameter" variability="fixed" initial="exact">
@@ -121,6 +121,12 @@
     <ScalarVariable name="b[2]" valueReference="107" description="Disturbance force in the world frame, east" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="v_c[1]" valueReference="108" description="Ocean current velocity north, world frame (constant irrotational current: the dynamics act on nu_r = nu - R^T v_c)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_c[2]" valueReference="109" description="Ocean current velocity east, world frame" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="p[1]" valueReference="200" description="Position north (world x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -130,25 +136,31 @@
     <ScalarVariable name="euler[3]" valueReference="202" description="Heading (yaw) psi, wrapped to [-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[1]" valueReference="203" description="Surge speed u, body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[1]" valueReference="203" description="Surge speed over ground u = u_r + (R^T v_c)_1, body frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[2]" valueReference="204" description="Sway speed v, body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[2]" valueReference="204" description="Sway speed over ground v = v_r + (R^T v_c)_2, body frame" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="nu[6]" valueReference="205" description="Yaw rate r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_world[1]" valueReference="206" description="Velocity north" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_world[1]" valueReference="206" description="Velocity over ground north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_world[2]" valueReference="207" description="Velocity east" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_world[2]" valueReference="207" description="Velocity over ground east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="energy" valueReference="208" description="Kinetic energy 1/2 nu^T M nu" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy" valueReference="208" description="Kinetic energy relative to the water 1/2 nu_r^T M nu_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[1]" valueReference="209" description="Surge acceleration du/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_r[1]" valueReference="212" description="Surge speed relative to the water u_r, body frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_r[2]" valueReference="213" description="Sway speed relative to the water v_r, body frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_dot[1]" valueReference="209" description="Surge acceleration du/dt (over ground, body frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="nu_dot[2]" valueReference="210" description="Sway acceleration dv/dt" causality="output" variability="continuous" initial="calculated">
@@ -160,22 +172,22 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
+      <Unknown index="28" dependencies="23 24"/>
+      <Unknown index="29" dependencies="23 24"/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies="15 16 17 18 19 20 21 22"/>
-      <Unknown index="33" dependencies="15 16 17 18 19 20 21 22"/>
-      <Unknown index="34" dependencies="15 16 17 18 19 20 21 22"/>
+      <Unknown index="31" dependencies="23"/>
+      <Unknown index="32" dependencies="24"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies="15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="37" dependencies="15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="38" dependencies="15 16 17 18 19 20 21 22 23 24"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -186,6 +198,10 @@
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -28,9 +28,16 @@ const KNOWN: &[(&str, Exponents, f64, f64)] = &[
     ("1/s", [0, 0, -1, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("1/s2", [0, 0, -2, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("1/s3", [0, 0, -3, 0, 0, 0, 0, 0], 1.0, 0.0),
+    ("1/m", [0, -1, 0, 0, 0, 0, 0, 0], 1.0, 0.0),
+    ("rad/m", [0, -1, 0, 0, 0, 0, 0, 1], 1.0, 0.0),
+    ("rad/(m.s)", [0, -1, -1, 0, 0, 0, 0, 1], 1.0, 0.0),
+    // path geometry: curvature derivative d(kappa)/ds, helix climb per rad of turn
+    ("1/m2", [0, -2, 0, 0, 0, 0, 0, 0], 1.0, 0.0),
+    ("m/rad", [0, 1, 0, 0, 0, 0, 0, -1], 1.0, 0.0),
     ("m.s", [0, 1, 1, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("Hz", [0, 0, -1, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("m2", [0, 2, 0, 0, 0, 0, 0, 0], 1.0, 0.0),
+    ("m2/s2", [0, 2, -2, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("m3", [0, 3, 0, 0, 0, 0, 0, 0], 1.0, 0.0),
     ("m3/s", [0, 3, -1, 0, 0, 0, 0, 0], 1.0, 0.0),
     // mechanics: N = kg.m.s-2
@@ -66,7 +73,7 @@ const KNOWN: &[(&str, Exponents, f64, f64)] = &[
 /// know.
 ///
 /// Known names: the base units `kg m s A K mol cd rad`, `m/s m/s2 m/s3 m/s4
-/// rad/s rad/s2 1/s 1/s2 1/s3 m.s Hz m2 m3 m3/s N N.m N/s J W Pa kg.m2 kg/m3 N/m N.s/m N.m.s/rad
+/// rad/s rad/s2 1/s 1/s2 1/s3 1/m 1/m2 m/rad m.s Hz m2 m3 m3/s N N.m N/s J W Pa kg.m2 kg/m3 N/m N.s/m N.m.s/rad
 /// N.m/rad N.s2/rad2 N.m.s2/rad2 kg.m N.s2/m2 s/m V Ohm`, and the scaled units `deg` (rad, factor
 /// pi/180), `rpm` (rad/s, factor 2 pi/60) and `degC` (K, offset 273.15).
 /// Dimensionless variables carry no unit, so `"1"` is not known.
@@ -174,9 +181,15 @@ mod tests {
         assert_eq!(dims("1/s2"), [0, 0, -2, 0, 0, 0, 0, 0]);
         // integral-gain and integrated-position units (controllers with integral action)
         assert_eq!(dims("1/s3"), [0, 0, -3, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("1/m"), [0, -1, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("rad/m"), [0, -1, 0, 0, 0, 0, 0, 1]);
+        assert_eq!(dims("rad/(m.s)"), [0, -1, -1, 0, 0, 0, 0, 1]);
+        assert_eq!(dims("1/m2"), [0, -2, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("m/rad"), [0, 1, 0, 0, 0, 0, 0, -1]);
         assert_eq!(dims("m.s"), [0, 1, 1, 0, 0, 0, 0, 0]);
         assert_eq!(dims("Hz"), [0, 0, -1, 0, 0, 0, 0, 0]);
         assert_eq!(dims("m2"), [0, 2, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(dims("m2/s2"), [0, 2, -2, 0, 0, 0, 0, 0]);
         assert_eq!(dims("m3"), [0, 3, 0, 0, 0, 0, 0, 0]);
         assert_eq!(dims("m3/s"), [0, 3, -1, 0, 0, 0, 0, 0]);
     }

@@ -35,6 +35,8 @@ def param(name, value):
         v = f'<ssv:Boolean value="{"true" if value else "false"}"/>'
     elif isinstance(value, int):
         v = f'<ssv:Integer value="{value}"/>'
+    elif isinstance(value, str):
+        v = f'<ssv:String value={quoteattr(value)}/>'
     else:
         v = f'<ssv:Real value="{value!r}"/>'
     return f'              <ssv:Parameter name={quoteattr(name)}>{v}</ssv:Parameter>'

@@ -21,6 +21,18 @@ C(nu) = [[0, 0, -m22 v - m23 r], [0, 0, m11 u], [m22 v + m23 r, -m11 u, 0]]     
 v' = -m11/m22 u r - d22/m22 v, r' = (m11 - m22)/m33 u v - d33/m33 r + N/m33 (no sway control, Y = 0,
 in the seed: tau[2] is there for fully actuated vessels and tests), and, with the disturbances,
 sec. 4.1 (w1, w3 = tau_d[1], tau_d[6]) and sec. 4.2 (R^T(psi) b_i, b in the world frame).</p>
+<h3>Ocean current (inputs v_c[1], v_c[2])</h3>
+<p>A constant irrotational current v_c (world frame, north and east, m/s; seed 003 sec. 2 "currents";
+Fossen's relative-velocity model) enters through the velocity relative to the water
+nu_r = nu - R(psi)^T [v_c1, v_c2, 0]:</p>
+<pre>
+M nu_r' + C(nu_r) nu_r + D(nu_r) nu_r = tau + tau_d + R(psi)^T b
+[x', y'] = R(psi) [u_r, v_r] + v_c,   psi' = r,   nu = nu_r + R(psi)^T v_c
+</pre>
+<p>The state is (x, y, psi, u_r, v_r, r); nu0 are the initial velocities relative to the water. The outputs
+nu[1], nu[2] and v_world are over ground, nu_r[1], nu_r[2] relative to the water, energy is
+1/2 nu_r^T M nu_r, nu_dot = nu_r' + r [(R^T v_c)_2, -(R^T v_c)_1]. With v_c = 0 (the default) everything is
+exactly the model above.</p>
 <h3>Data sets (parameter data_set)</h3>
 <p><b>0</b> (default): M = diag(m11, m22, m33), D = diag(d11, d22, d33) from the parameters, by default the
 set of the formation papers, m11, m22, m33 = 1.412, 1.982, 0.354; d11, d22, d33 = 3.436, 12.99, 0.864
@@ -36,7 +48,8 @@ N_v = 0.1052, N_|v|v = 5.0437, N_r = -1.9, N_|r|v = 0.13, N_|v|r = 0.08, N_|r|r 
 The m11..d33 parameters are not used by this set.</p>
 <h2>Integrator</h2>
 <p>Each communication step is split into equal substeps no longer than h_max; each substep is one classical
-RK4 step on (x, y, psi, u, v, r) with the inputs held (b is rotated into the body frame at every stage).</p>
+RK4 step on (x, y, psi, u_r, v_r, r) with the inputs held (b is rotated into the body frame at every stage).</p>
 <h2>Outputs with direct feedthrough</h2>
-<p>nu_dot[1], nu_dot[2], nu_dot[6] depend on every input; all other outputs depend on the state only.</p>
+<p>nu_dot[1], nu_dot[2], nu_dot[6] depend on every input; nu[1], nu[2] on the current
+v_c[1], v_c[2], v_world[i] on v_c[i]; all other outputs depend on the state only.</p>
 "#;

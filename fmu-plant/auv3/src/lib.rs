@@ -7,6 +7,10 @@
 //! M nu' + C(nu) nu + D(nu) nu = tau + tau_d + R(psi)^T b
 //! ```
 //!
+//! With an ocean current `v_c` (world frame, constant and irrotational) the dynamics act on the
+//! velocity relative to the water `nu_r = nu - R(psi)^T v_c` and the position moves with
+//! `R(psi) nu_r + v_c` (Fossen's relative-velocity model); the state holds `nu_r`.
+//!
 //! `data_set` 0: diagonal `M`, `D` from the parameters (the formation-paper set by default);
 //! 1: CyberShip II with its full nonlinear damping (`marine::reduced::Ship3`). RK4 with substeps
 //! of at most `h_max`. The crate `auv3-fmu` exports it.
@@ -20,7 +24,7 @@ use marine::nalgebra::Vector3;
 use marine::reduced::{SHIP3_STATES, Ship3};
 use marine::rk4;
 
-pub use vars::vr;
+pub use vars::{diagonal_parameters, vr};
 
 type X = [f64; SHIP3_STATES];
 
@@ -75,6 +79,24 @@ fn body_force(s: &Store, psi: f64) -> Vector3<f64> {
     )
 }
 
+/// The current v_c (world frame) in the body frame: R(psi)^T v_c.
+fn current_body(s: &Store, psi: f64) -> [f64; 2] {
+    use vr::*;
+    let (sn, c) = psi.sin_cos();
+    let (vn, ve) = (s.real[V_C_N as usize], s.real[V_C_E as usize]);
+    [c * vn + sn * ve, -sn * vn + c * ve]
+}
+
+/// State derivative of `[x, y, psi, u_r, v_r, r]` with the relative-velocity model of a
+/// constant irrotational current (Fossen): `M nu_r' + C(nu_r) nu_r + D(nu_r) nu_r = tau + ...`,
+/// `eta' = R(psi) nu_r + v_c`.
+fn derivative(cfg: &Config, s: &Store, x: &X) -> X {
+    let mut d = cfg.ship.derivative(x, &body_force(s, x[2]));
+    d[0] += s.real[vr::V_C_N as usize];
+    d[1] += s.real[vr::V_C_E as usize];
+    d
+}
+
 impl Model for Auv3 {
     fn info() -> ModelInfo {
         ModelInfo {
@@ -119,7 +141,7 @@ impl Model for Auv3 {
             .as_ref()
             .ok_or_else(|| err("model used before initialization".into()))?;
         let store: &Store = s;
-        let y = rk4::step(&self.x, t, dt, |_, x| cfg.ship.derivative(x, &body_force(store, x[2])));
+        let y = rk4::step(&self.x, t, dt, |_, x| derivative(cfg, store, x));
         if y.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::Discard(format!(
                 "state is not finite after a step of {dt} s at t = {t} s"
@@ -133,20 +155,24 @@ impl Model for Auv3 {
         use vr::*;
         let Some(cfg) = self.cfg.as_ref() else { return };
         let x = self.x;
-        let d = cfg.ship.derivative(&x, &body_force(s, x[2]));
-        let nu = Vector3::new(x[3], x[4], x[5]);
+        let d = derivative(cfg, s, &x);
+        let nu_r = Vector3::new(x[3], x[4], x[5]);
+        // current in the body frame R^T(psi) v_c and its rate d/dt(R^T v_c) = r [c2, -c1]
+        let c = current_body(s, x[2]);
         s.real[X as usize] = x[0];
         s.real[Y as usize] = x[1];
         s.real[PSI as usize] = marine::wrap_pi(x[2]);
-        s.real[U as usize] = x[3];
-        s.real[V as usize] = x[4];
+        s.real[U as usize] = x[3] + c[0];
+        s.real[V as usize] = x[4] + c[1];
         s.real[R as usize] = x[5];
         s.real[V_NORTH as usize] = d[0];
         s.real[V_EAST as usize] = d[1];
-        s.real[ENERGY as usize] = cfg.ship.kinetic_energy(&nu);
-        s.real[U_DOT as usize] = d[3];
-        s.real[V_DOT as usize] = d[4];
+        s.real[ENERGY as usize] = cfg.ship.kinetic_energy(&nu_r);
+        s.real[U_DOT as usize] = d[3] + x[5] * c[1];
+        s.real[V_DOT as usize] = d[4] - x[5] * c[0];
         s.real[R_DOT as usize] = d[5];
+        s.real[U_R as usize] = x[3];
+        s.real[V_R as usize] = x[4];
     }
 
     fn save(&self, w: &mut StateWriter) {

@@ -206,3 +206,91 @@ fn seed_equations_of_the_diagonal_set() {
             .contains("data_set = 2")
     );
 }
+
+#[test]
+fn unforced_vehicle_drifts_exactly_with_the_current() {
+    let (vn, ve, psi0) = (0.3, -0.2, 0.4);
+    let mut sim = Sim::new(|s| {
+        s.real[vr::PSI0 as usize] = psi0;
+        s.real[vr::X0 as usize] = 1.0;
+        s.real[vr::V_C_N as usize] = vn;
+        s.real[vr::V_C_E as usize] = ve;
+    })
+    .unwrap();
+    run(&mut sim, 20.0);
+    let (s, c) = psi0.sin_cos();
+    let want = [
+        (vr::X, 1.0 + vn * 20.0),
+        (vr::Y, ve * 20.0),
+        (vr::PSI, psi0),
+        (vr::U, c * vn + s * ve),
+        (vr::V, -s * vn + c * ve),
+        (vr::R, 0.0),
+        (vr::V_NORTH, vn),
+        (vr::V_EAST, ve),
+        (vr::U_R, 0.0),
+        (vr::V_R, 0.0),
+        (vr::ENERGY, 0.0),
+        (vr::U_DOT, 0.0),
+        (vr::V_DOT, 0.0),
+    ];
+    for (v, e) in want {
+        assert!((sim.real(v) - e).abs() < 1e-12, "vr {v}: {} vs {e}", sim.real(v));
+    }
+}
+
+#[test]
+fn current_only_adds_its_drift_to_the_relative_motion() {
+    // relative dynamics do not see a constant current: p_c(t) = p_0(t) + v_c t, nu_r equal,
+    // nu = nu_r + R^T v_c, v_world = R nu_r + v_c, nu_dot = nu_r_dot + r [c2, -c1]
+    let (vn, ve) = (-0.25, 0.15);
+    let sim = |cur: bool| {
+        let mut sim = Sim::new(|s| {
+            s.real[vr::TAU_X as usize] = 2.0;
+            s.real[vr::TAU_N as usize] = 0.08;
+            s.real[vr::U0 as usize] = 0.5;
+            if cur {
+                s.real[vr::V_C_N as usize] = vn;
+                s.real[vr::V_C_E as usize] = ve;
+            }
+        })
+        .unwrap();
+        run(&mut sim, 15.0);
+        sim
+    };
+    let (a, b) = (sim(false), sim(true));
+    assert!((b.real(vr::X) - a.real(vr::X) - vn * 15.0).abs() < 1e-9);
+    assert!((b.real(vr::Y) - a.real(vr::Y) - ve * 15.0).abs() < 1e-9);
+    for v in [vr::PSI, vr::R, vr::U_R, vr::V_R, vr::R_DOT, vr::ENERGY] {
+        assert!((b.real(v) - a.real(v)).abs() < 1e-12, "vr {v}");
+    }
+    let psi = b.real(vr::PSI);
+    let (s, c) = psi.sin_cos();
+    let cb = [c * vn + s * ve, -s * vn + c * ve];
+    assert!((b.real(vr::U) - a.real(vr::U) - cb[0]).abs() < 1e-12);
+    assert!((b.real(vr::V) - a.real(vr::V) - cb[1]).abs() < 1e-12);
+    assert!((b.real(vr::V_NORTH) - a.real(vr::V_NORTH) - vn).abs() < 1e-12);
+    assert!((b.real(vr::V_EAST) - a.real(vr::V_EAST) - ve).abs() < 1e-12);
+    let r = b.real(vr::R);
+    assert!((b.real(vr::U_DOT) - a.real(vr::U_DOT) - r * cb[1]).abs() < 1e-12);
+    assert!((b.real(vr::V_DOT) - a.real(vr::V_DOT) + r * cb[0]).abs() < 1e-12);
+    // without current nu_r = nu
+    assert_eq!(a.real(vr::U_R), a.real(vr::U));
+    assert_eq!(a.real(vr::V_R), a.real(vr::V));
+}
+
+#[test]
+fn feedthrough_declarations_match_with_current() {
+    let mut sim = Sim::new(|s| {
+        s.real[vr::PSI0 as usize] = 0.7;
+        s.real[vr::U0 as usize] = 0.4;
+        s.real[vr::R0 as usize] = 0.1;
+        s.real[vr::V_C_N as usize] = 0.2;
+        s.real[vr::V_C_E as usize] = -0.1;
+        s.real[vr::TAU_X as usize] = 1.0;
+    })
+    .unwrap();
+    sim.step(0.5).unwrap();
+    // nu_dot declares every input (each one moves some component)
+    sim.check_feedthrough(&["nu_dot"]);
+}

@@ -31,6 +31,8 @@ pub mod vr {
     pub const TAU_D_N: u32 = 105;
     pub const B_N: u32 = 106;
     pub const B_E: u32 = 107;
+    pub const V_C_N: u32 = 108;
+    pub const V_C_E: u32 = 109;
     // Real outputs
     pub const X: u32 = 200;
     pub const Y: u32 = 201;
@@ -44,48 +46,55 @@ pub mod vr {
     pub const U_DOT: u32 = 209;
     pub const V_DOT: u32 = 210;
     pub const R_DOT: u32 = 211;
+    pub const U_R: u32 = 212;
+    pub const V_R: u32 = 213;
     // Integer parameters
     pub const DATA_SET: u32 = 0;
 }
 
-/// The table.
-pub fn table() -> Vec<Variable> {
-    use vr::*;
-    let mut t = Vec::new();
-    let m = [
-        (M11, "m11", "surge", "kg"),
-        (M22, "m22", "sway", "kg"),
-        (M33, "m33", "yaw", "kg.m2"),
+/// The diagonal model data m11, m22, m33, d11, d22, d33 as parameters at the value references
+/// `vrs` (in that order) with the formation-paper defaults; `context` ends the descriptions'
+/// first clause (e.g. ", data_set 0"). Controllers that invert this model declare the same block.
+pub fn diagonal_parameters(vrs: [u32; 6], context: &str) -> Vec<Variable> {
+    let m = [("m11", "surge", "kg"), ("m22", "sway", "kg"), ("m33", "yaw", "kg.m2")];
+    let d = [
+        ("d11", "surge", "N.s/m"),
+        ("d22", "sway", "N.s/m"),
+        ("d33", "yaw", "N.m.s/rad"),
     ];
-    for (k, (vr, n, dof, unit)) in m.into_iter().enumerate() {
+    let mut t = Vec::new();
+    for (k, (n, dof, unit)) in m.into_iter().enumerate() {
         t.push(
             Variable::parameter(
-                vr,
+                vrs[k],
                 n,
-                &format!("Inertia in {dof} including added mass, data_set 0 (default: formation-paper set)"),
+                &format!("Inertia in {dof} including added mass{context} (default: formation-paper set)"),
                 FORMATION_M[k],
             )
             .unit(unit)
             .min(1e-9),
         );
     }
-    let d = [
-        (D11, "d11", "surge", "N.s/m"),
-        (D22, "d22", "sway", "N.s/m"),
-        (D33, "d33", "yaw", "N.m.s/rad"),
-    ];
-    for (k, (vr, n, dof, unit)) in d.into_iter().enumerate() {
+    for (k, (n, dof, unit)) in d.into_iter().enumerate() {
         t.push(
             Variable::parameter(
-                vr,
+                vrs[k + 3],
                 n,
-                &format!("Linear damping in {dof}, data_set 0, >= 0 (default: formation-paper set)"),
+                &format!("Linear damping in {dof}{context}, >= 0 (default: formation-paper set)"),
                 FORMATION_D[k],
             )
             .unit(unit)
             .min(0.0),
         );
     }
+    t
+}
+
+/// The table.
+pub fn table() -> Vec<Variable> {
+    use vr::*;
+    let mut t = Vec::new();
+    t.extend(diagonal_parameters([M11, M22, M33, D11, D22, D33], ", data_set 0"));
     t.push(
         Variable::parameter(
             H_MAX,
@@ -99,8 +108,16 @@ pub fn table() -> Vec<Variable> {
     t.push(Variable::parameter(X0, "p0[1]", "Initial position north (world x)", 0.0).unit("m"));
     t.push(Variable::parameter(Y0, "p0[2]", "Initial position east (world y)", 0.0).unit("m"));
     t.push(Variable::parameter(PSI0, "euler0[3]", "Initial heading psi (from north towards east)", 0.0).unit("rad"));
-    t.push(Variable::parameter(U0, "nu0[1]", "Initial surge speed u", 0.0).unit("m/s"));
-    t.push(Variable::parameter(V0, "nu0[2]", "Initial sway speed v", 0.0).unit("m/s"));
+    t.push(
+        Variable::parameter(
+            U0,
+            "nu0[1]",
+            "Initial surge speed relative to the water u_r (= u without current)",
+            0.0,
+        )
+        .unit("m/s"),
+    );
+    t.push(Variable::parameter(V0, "nu0[2]", "Initial sway speed relative to the water v_r", 0.0).unit("m/s"));
     t.push(Variable::parameter(R0, "nu0[6]", "Initial yaw rate r", 0.0).unit("rad/s"));
     t.push(
         Variable::parameter(
@@ -142,29 +159,80 @@ pub fn table() -> Vec<Variable> {
             "N",
         ),
         (B_E, "b[2]", "Disturbance force in the world frame, east", "N"),
+        (
+            V_C_N,
+            "v_c[1]",
+            "Ocean current velocity north, world frame (constant irrotational current: the dynamics act on nu_r = nu - R^T v_c)",
+            "m/s",
+        ),
+        (V_C_E, "v_c[2]", "Ocean current velocity east, world frame", "m/s"),
     ];
     for (vr, n, what, unit) in inputs {
         t.push(Variable::input(vr, n, what, 0.0).unit(unit));
     }
+    let current: &[&str] = &["v_c[1]", "v_c[2]"];
     let outputs = [
-        (X, "p[1]", "Position north (world x)", "m"),
-        (Y, "p[2]", "Position east (world y)", "m"),
-        (PSI, "euler[3]", "Heading (yaw) psi, wrapped to [-pi, pi]", "rad"),
-        (U, "nu[1]", "Surge speed u, body frame", "m/s"),
-        (V, "nu[2]", "Sway speed v, body frame", "m/s"),
-        (R, "nu[6]", "Yaw rate r", "rad/s"),
-        (V_NORTH, "v_world[1]", "Velocity north", "m/s"),
-        (V_EAST, "v_world[2]", "Velocity east", "m/s"),
-        (ENERGY, "energy", "Kinetic energy 1/2 nu^T M nu", "J"),
+        (X, "p[1]", "Position north (world x)", "m", &[][..]),
+        (Y, "p[2]", "Position east (world y)", "m", &[]),
+        (PSI, "euler[3]", "Heading (yaw) psi, wrapped to [-pi, pi]", "rad", &[]),
+        (
+            U,
+            "nu[1]",
+            "Surge speed over ground u = u_r + (R^T v_c)_1, body frame",
+            "m/s",
+            current,
+        ),
+        (
+            V,
+            "nu[2]",
+            "Sway speed over ground v = v_r + (R^T v_c)_2, body frame",
+            "m/s",
+            current,
+        ),
+        (R, "nu[6]", "Yaw rate r", "rad/s", &[]),
+        (
+            V_NORTH,
+            "v_world[1]",
+            "Velocity over ground north",
+            "m/s",
+            &current[..1],
+        ),
+        (V_EAST, "v_world[2]", "Velocity over ground east", "m/s", &current[1..]),
+        (
+            ENERGY,
+            "energy",
+            "Kinetic energy relative to the water 1/2 nu_r^T M nu_r",
+            "J",
+            &[],
+        ),
+        (
+            U_R,
+            "nu_r[1]",
+            "Surge speed relative to the water u_r, body frame",
+            "m/s",
+            &[],
+        ),
+        (
+            V_R,
+            "nu_r[2]",
+            "Sway speed relative to the water v_r, body frame",
+            "m/s",
+            &[],
+        ),
     ];
-    for (vr, n, what, unit) in outputs {
-        t.push(Variable::output(vr, n, what).unit(unit));
+    for (vr, n, what, unit, dep) in outputs {
+        t.push(Variable::output(vr, n, what).unit(unit).feedthrough(dep));
     }
     let all: Vec<&str> = vec![
-        "tau[1]", "tau[2]", "tau[6]", "tau_d[1]", "tau_d[2]", "tau_d[6]", "b[1]", "b[2]",
+        "tau[1]", "tau[2]", "tau[6]", "tau_d[1]", "tau_d[2]", "tau_d[6]", "b[1]", "b[2]", "v_c[1]", "v_c[2]",
     ];
     for (vr, n, what, unit) in [
-        (U_DOT, "nu_dot[1]", "Surge acceleration du/dt", "m/s2"),
+        (
+            U_DOT,
+            "nu_dot[1]",
+            "Surge acceleration du/dt (over ground, body frame)",
+            "m/s2",
+        ),
         (V_DOT, "nu_dot[2]", "Sway acceleration dv/dt", "m/s2"),
         (R_DOT, "nu_dot[6]", "Yaw acceleration dr/dt", "rad/s2"),
     ] {
