@@ -56,6 +56,8 @@ pub fn all() -> Vec<Entry> {
         entry::<auv3::Auv3>("auv3_fmu"),
         entry::<guidance_path::PathModel>("path_fmu"),
         entry::<sf_path_following::SfPath>("sf_path_fmu"),
+        entry::<consensus_formation::Consensus>("consensus_fmu"),
+        entry::<leader_follower::LeaderFollower>("leader_follower_fmu"),
         entry::<nn_path_following::NnPath3d>("nn_path3d_fmu"),
     ]
 }
