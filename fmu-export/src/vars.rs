@@ -258,6 +258,27 @@ impl Store {
         [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]
     }
 
+    /// The Real parameter at `vr` when it is finite and `> 0`; otherwise a message naming
+    /// the parameter `name` and its value (for `initialize` errors).
+    pub fn positive(&self, vr: u32, name: &str) -> Result<f64, String> {
+        let x = self.real[vr as usize];
+        if x > 0.0 && x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("parameter {name} = {x} must be positive"))
+        }
+    }
+
+    /// The Real parameter at `vr` when it is finite and `>= 0`; otherwise a message naming it.
+    pub fn non_negative(&self, vr: u32, name: &str) -> Result<f64, String> {
+        let x = self.real[vr as usize];
+        if x >= 0.0 && x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("parameter {name} = {x} must be >= 0"))
+        }
+    }
+
     /// Writes a row-major 3x3 matrix to nine consecutive reals starting at `vr`.
     pub fn set_mat3(&mut self, vr: u32, m: [[f64; 3]; 3]) {
         let i = vr as usize;

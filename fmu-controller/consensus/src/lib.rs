@@ -47,24 +47,6 @@ struct Config {
     t_speed: f64,
 }
 
-fn positive(s: &Store, v: u32, name: &str) -> Result<f64, String> {
-    let x = s.real[v as usize];
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("parameter {name} = {x} must be positive"))
-    }
-}
-
-fn non_negative(s: &Store, v: u32, name: &str) -> Result<f64, String> {
-    let x = s.real[v as usize];
-    if x >= 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("parameter {name} = {x} must be >= 0"))
-    }
-}
-
 impl Config {
     fn from_store(s: &Store) -> Result<Self, String> {
         use vr::*;
@@ -73,9 +55,9 @@ impl Config {
         let mut md = [0.0; 6];
         for k in 0..6 {
             md[k] = if k < 3 {
-                positive(s, M11 + k as u32, names[k])?
+                s.positive(M11 + k as u32, names[k])?
             } else {
-                non_negative(s, M11 + k as u32, names[k])?
+                s.non_negative(M11 + k as u32, names[k])?
             };
         }
         let plant = law::Plant {
@@ -83,23 +65,23 @@ impl Config {
             d: [md[3], md[4], md[5]],
         };
         let gains = law::Gains {
-            k_e: positive(s, K_E, "k_e")?,
-            k_mu: positive(s, K_MU, "k_mu")?,
-            k_z2: positive(s, K_Z2, "k_z2")?,
-            lambda: positive(s, LAMBDA, "Lambda")?,
-            sigma: positive(s, SIGMA, "sigma")?,
+            k_e: s.positive(K_E, "k_e")?,
+            k_mu: s.positive(K_MU, "k_mu")?,
+            k_z2: s.positive(K_Z2, "k_z2")?,
+            lambda: s.positive(LAMBDA, "Lambda")?,
+            sigma: s.positive(SIGMA, "sigma")?,
             delta: [s.real[DELTA as usize], s.real[DELTA as usize + 1]],
-            gamma2_min: positive(s, GAMMA2_MIN, "gamma2_min")?,
-            r_max: positive(s, R_MAX, "r_max")?,
+            gamma2_min: s.positive(GAMMA2_MIN, "gamma2_min")?,
+            r_max: s.positive(R_MAX, "r_max")?,
         };
         let mut a = [0.0; K];
         for (k, ak) in a.iter_mut().enumerate() {
-            *ak = non_negative(s, A + k as u32, &format!("a[{}]", k + 1))?;
+            *ak = s.non_negative(A + k as u32, &format!("a[{}]", k + 1))?;
         }
         let law = s.integer[LAW as usize];
-        let alpha = non_negative(s, ALPHA, "alpha")?;
-        let beta = non_negative(s, BETA, "beta")?;
-        let v_l_max = non_negative(s, V_L_MAX, "v_l_max")?;
+        let alpha = s.non_negative(ALPHA, "alpha")?;
+        let beta = s.non_negative(BETA, "beta")?;
+        let v_l_max = s.non_negative(V_L_MAX, "v_l_max")?;
         match law {
             0 if beta <= v_l_max => {
                 return Err(format!(
@@ -118,13 +100,13 @@ impl Config {
             gains,
             l: [s.real[L as usize], s.real[L as usize + 1]],
             a,
-            a0: non_negative(s, A0, "a0")?,
+            a0: s.non_negative(A0, "a0")?,
             law,
             alpha,
             beta,
-            sign_eps: non_negative(s, SIGN_EPS, "sign_eps")?,
-            t_filter: positive(s, T_FILTER, "t_filter")?,
-            t_speed: positive(s, T_SPEED, "t_speed")?,
+            sign_eps: s.non_negative(SIGN_EPS, "sign_eps")?,
+            t_filter: s.positive(T_FILTER, "t_filter")?,
+            t_speed: s.positive(T_SPEED, "t_speed")?,
         })
     }
 

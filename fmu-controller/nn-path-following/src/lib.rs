@@ -40,46 +40,28 @@ struct Config {
     n_max: f64,
 }
 
-fn positive(s: &Store, vr: u32, name: &str) -> Result<f64, String> {
-    let v = s.real[vr as usize];
-    if v > 0.0 && v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("parameter {name} = {v} must be positive"))
-    }
-}
-
-fn non_negative(s: &Store, vr: u32, name: &str) -> Result<f64, String> {
-    let v = s.real[vr as usize];
-    if v >= 0.0 && v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("parameter {name} = {v} must be >= 0"))
-    }
-}
-
 impl Config {
     fn from_store(s: &Store) -> Result<Self, String> {
         use vr::*;
         let guidance = Guidance {
-            delta: positive(s, DELTA, "Delta")?,
-            k_s: non_negative(s, K_S, "k_s")?,
-            min_denominator: positive(s, MIN_DEN, "min_denominator")?,
+            delta: s.positive(DELTA, "Delta")?,
+            k_s: s.non_negative(K_S, "k_s")?,
+            min_denominator: s.positive(MIN_DEN, "min_denominator")?,
         };
-        let q1 = positive(s, Q1, "q1")?;
-        let q2 = positive(s, Q2, "q2")?;
+        let q1 = s.positive(Q1, "q1")?;
+        let q2 = s.positive(Q2, "q2")?;
         let mut gains = Vec::with_capacity(2);
         let mut g0 = [0.0; 2];
         for i in 0..2u32 {
             let ch = i + 1;
             let k = [
-                positive(s, K1 + i, &format!("k1[{ch}]"))?,
-                positive(s, K2 + i, &format!("k2[{ch}]"))?,
+                s.positive(K1 + i, &format!("k1[{ch}]"))?,
+                s.positive(K2 + i, &format!("k2[{ch}]"))?,
             ];
             let p = law::lyapunov2(k[0], k[1], q1, q2)?;
             let g_box = [
-                positive(s, G_MIN + i, &format!("g_min[{ch}]"))?,
-                positive(s, G_MAX + i, &format!("g_max[{ch}]"))?,
+                s.positive(G_MIN + i, &format!("g_min[{ch}]"))?,
+                s.positive(G_MAX + i, &format!("g_max[{ch}]"))?,
             ];
             if g_box[0] >= g_box[1] {
                 return Err(format!(
@@ -87,7 +69,7 @@ impl Config {
                     g_box[0], g_box[1]
                 ));
             }
-            let g = positive(s, G0 + i, &format!("g0[{ch}]"))?;
+            let g = s.positive(G0 + i, &format!("g0[{ch}]"))?;
             if !(g_box[0]..=g_box[1]).contains(&g) {
                 return Err(format!(
                     "g0[{ch}] = {g} must lie in [g_min, g_max] = [{}, {}]",
@@ -98,12 +80,12 @@ impl Config {
             gains.push(ChannelGains {
                 k,
                 p,
-                eta: positive(s, ETA + i, &format!("eta[{ch}]"))?,
+                eta: s.positive(ETA + i, &format!("eta[{ch}]"))?,
                 mu: [
-                    non_negative(s, MU1 + i, &format!("mu1[{ch}]"))?,
-                    non_negative(s, MU2 + i, &format!("mu2[{ch}]"))?,
+                    s.non_negative(MU1 + i, &format!("mu1[{ch}]"))?,
+                    s.non_negative(MU2 + i, &format!("mu2[{ch}]"))?,
                 ],
-                f_max: non_negative(s, F_MAX + i, &format!("f_max[{ch}]"))?,
+                f_max: s.non_negative(F_MAX + i, &format!("f_max[{ch}]"))?,
                 g_box,
             });
         }
@@ -113,16 +95,16 @@ impl Config {
             s.real[RBF_WIDTH as usize],
         )?;
         let surge = Surge {
-            rho: positive(s, RHO, "rho")?,
-            diameter: positive(s, D_PROP, "D_prop")?,
-            kt_0: positive(s, KT_0, "kt_0")?,
+            rho: s.positive(RHO, "rho")?,
+            diameter: s.positive(D_PROP, "D_prop")?,
+            kt_0: s.positive(KT_0, "kt_0")?,
             kt_max: s.real[KT_MAX as usize],
-            j_max: positive(s, J_MAX, "J_max")?,
+            j_max: s.positive(J_MAX, "J_max")?,
             thrust_deduction: s.real[T_PROP as usize],
             wake: s.real[WAKE as usize],
-            d_lin: non_negative(s, D_LIN_U, "d_lin_u")?,
-            d_decay: non_negative(s, D_DECAY_U, "d_decay_u")?,
-            d_quad: non_negative(s, D_QUAD_U, "d_quad_u")?,
+            d_lin: s.non_negative(D_LIN_U, "d_lin_u")?,
+            d_decay: s.non_negative(D_DECAY_U, "d_decay_u")?,
+            d_quad: s.non_negative(D_QUAD_U, "d_quad_u")?,
         };
         if !(surge.thrust_deduction < 1.0 && surge.kt_max.is_finite() && surge.wake.is_finite()) {
             return Err(format!(
@@ -135,11 +117,11 @@ impl Config {
             gains: [gains[0], gains[1]],
             rbf,
             g0,
-            delta_max: non_negative(s, DELTA_MAX, "delta_max")?,
+            delta_max: s.non_negative(DELTA_MAX, "delta_max")?,
             surge,
-            kp_u: non_negative(s, KP_U, "kp_U")?,
-            ki_u: non_negative(s, KI_U, "ki_U")?,
-            n_max: non_negative(s, N_MAX, "n_max")?,
+            kp_u: s.non_negative(KP_U, "kp_U")?,
+            ki_u: s.non_negative(KI_U, "ki_U")?,
+            n_max: s.non_negative(N_MAX, "n_max")?,
         })
     }
 }
