@@ -58,6 +58,8 @@ pub fn all() -> Vec<Entry> {
         entry::<sf_path_following::SfPath>("sf_path_fmu"),
         entry::<consensus_formation::Consensus>("consensus_fmu"),
         entry::<leader_follower::LeaderFollower>("leader_follower_fmu"),
+        entry::<line_tracking::LineTracking>("line_tracking_fmu"),
+        entry::<depth_heading::DepthHeading>("depth_heading_fmu"),
         entry::<nn_path_following::NnPath3d>("nn_path3d_fmu"),
     ]
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern 5-DOF underwater vehicle (seed 003 sec. 3.1, no roll)" guid="{a85c9794-0db0-4dc3-5126-9bf661ae3b20}" description="Five-degree-of-freedom AUV model of seed 003 section 3.1 (surge, sway, heave, pitch, yaw; roll neglected) in NED/FRD with ZYX Euler kinematics, diagonal inertia and linear damping, optional constant surge speed and pitch restoring; REMUS 100 diagonal data by default." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern 5-DOF underwater vehicle (seed 003 sec. 3.1, no roll)" guid="{474fb5bc-f94b-0e7c-442d-61b35f64eb43}" description="Five-degree-of-freedom AUV model of seed 003 section 3.1 (surge, sway, heave, pitch, yaw; roll neglected) in NED/FRD with ZYX Euler kinematics, diagonal inertia and linear damping, optional constant surge speed and pitch restoring; REMUS 100 diagonal data by default." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="auv5" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -139,6 +139,15 @@
     <ScalarVariable name="tau[6]" valueReference="104" description="Yaw moment N (seed 003 control input), body frame" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="v_c[1]" valueReference="105" description="Ocean current velocity, NED, north (world x) (constant and irrotational: the equations hold for the velocity relative to the water, the kinematics add v_c)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_c[2]" valueReference="106" description="Ocean current velocity, NED, east (world y) (constant and irrotational: the equations hold for the velocity relative to the water, the kinematics add v_c)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_c[3]" valueReference="107" description="Ocean current velocity, NED, down (world z) (constant and irrotational: the equations hold for the velocity relative to the water, the kinematics add v_c)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="p[1]" valueReference="200" description="Position, NED, north (world x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -169,22 +178,22 @@
     <ScalarVariable name="euler[3]" valueReference="209" description="Euler angle ZYX: yaw psi, wrapped to [-pi, pi]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[1]" valueReference="210" description="Body velocity u (surge), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[1]" valueReference="210" description="Body velocity over ground u (surge), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[2]" valueReference="211" description="Body velocity v (sway), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[2]" valueReference="211" description="Body velocity over ground v (sway), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[3]" valueReference="212" description="Body velocity w (heave), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[3]" valueReference="212" description="Body velocity over ground w (heave), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[4]" valueReference="213" description="Body velocity p (roll rate (always 0)), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[4]" valueReference="213" description="Body velocity over ground p (roll rate (always 0)), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[5]" valueReference="214" description="Body velocity q (pitch rate), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[5]" valueReference="214" description="Body velocity over ground q (pitch rate), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[6]" valueReference="215" description="Body velocity r (yaw rate), FRD body frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu[6]" valueReference="215" description="Body velocity over ground r (yaw rate), FRD body frame (with a current: the velocity relative to the water plus R^T v_c)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_world[1]" valueReference="216" description="Velocity over ground, NED, north (world x)" causality="output" variability="continuous" initial="calculated">
@@ -196,33 +205,30 @@
     <ScalarVariable name="v_world[3]" valueReference="218" description="Velocity over ground, NED, down (world z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="U" valueReference="219" description="Speed |[u, v, w]|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="U" valueReference="219" description="Speed over ground |[u, v, w]| of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[1]" valueReference="220" description="Body acceleration du/dt (surge)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[1]" valueReference="220" description="Body acceleration du/dt (surge) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[2]" valueReference="221" description="Body acceleration dv/dt (sway)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[2]" valueReference="221" description="Body acceleration dv/dt (sway) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[3]" valueReference="222" description="Body acceleration dw/dt (heave)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[3]" valueReference="222" description="Body acceleration dw/dt (heave) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[4]" valueReference="223" description="Body acceleration dp/dt (roll rate (always 0))" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[4]" valueReference="223" description="Body acceleration dp/dt (roll rate (always 0)) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[5]" valueReference="224" description="Body acceleration dq/dt (pitch rate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[5]" valueReference="224" description="Body acceleration dq/dt (pitch rate) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="nu_dot[6]" valueReference="225" description="Body acceleration dr/dt (yaw rate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="nu_dot[6]" valueReference="225" description="Body acceleration dr/dt (yaw rate) of the output nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
@@ -233,24 +239,24 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="43" dependencies="30 31 32"/>
+      <Unknown index="44" dependencies="30 31"/>
+      <Unknown index="45" dependencies="30 31 32"/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="25"/>
-      <Unknown index="51" dependencies="26"/>
-      <Unknown index="52" dependencies="27"/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="28"/>
-      <Unknown index="55" dependencies="29"/>
+      <Unknown index="49" dependencies="30"/>
+      <Unknown index="50" dependencies="31"/>
+      <Unknown index="51" dependencies="32"/>
+      <Unknown index="52" dependencies="30 31 32"/>
+      <Unknown index="53" dependencies="25 30 31 32"/>
+      <Unknown index="54" dependencies="26 30 31"/>
+      <Unknown index="55" dependencies="27 30 31 32"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies="28"/>
+      <Unknown index="58" dependencies="29"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
@@ -274,6 +280,9 @@
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -33,12 +33,21 @@ there for disturbances. k_theta adds the pitch restoring moment of a bottom-heav
 damping without its speed decay (marine crate). With these, as with any slender hull, the Munk terms
 (m11 - m22) u v and (m33 - m11) u w make the open loop unstable above a few cm/s; the seed's
 controllers stabilise it.</p>
+<h2>Ocean current (inputs v_c[1..3], NED)</h2>
+<p>A constant, irrotational current the Fossen way (Fossen 2021, relative-velocity form; seed 003's
+currents): the equations above hold for the velocity relative to the water nu_r = [u_r, v_r, w_r, 0, q, r]
+(damping and the Munk/Coriolis terms all see nu_r), which is this plant's state; the kinematics add the
+current, p' = R nu_r + v_c. With constant_surge, u_c is the surge speed through the water. Outputs are over
+ground: nu = nu_r + R^T v_c, v_world = R nu, U = |[nu_1, nu_2, nu_3]|, and nu_dot is the rate of that nu
+(d/dt R^T v_c from theta' and psi'); the initial values nu0 are relative to the water. With v_c = 0 the
+model is exactly the one above (tested: in a current, attitude and rates are those of still water and the
+position is shifted by v_c t).</p>
 <h2>Integrator</h2>
 <p>Each communication step is split into equal substeps no longer than h_max; each substep is one classical
 RK4 step on (x, y, z, theta, psi, u, v, w, q, r) with the inputs held. psi' = r/cos(theta) is singular at
 theta = +-90 deg: a step that ends within 1e-6 of it returns fmi2Discard, and an initial pitch there is an
 error.</p>
 <h2>Outputs with direct feedthrough</h2>
-<p>nu_dot[1], [2], [3], [5], [6] depend on tau[1], [2], [3], [5], [6] respectively; every other output
-depends on the state only.</p>
+<p>nu_dot[1], [2], [3], [5], [6] depend on tau[1], [2], [3], [5], [6] respectively; nu[1], nu[3], nu_dot[1],
+nu_dot[3] and U also on v_c[1..3], nu[2] and nu_dot[2] on v_c[1..2], v_world[i] on v_c[i]; every other output depends on the state only.</p>
 "#;

@@ -14,11 +14,15 @@
 //! m66 r' = (m11 - m22) u v - d66 r + N
 //! ```
 //!
+//! In a constant current `v_c` (inputs, NED) these equations hold for the velocity relative to
+//! the water (the state) and the kinematics add `v_c`; the velocity outputs are over ground.
+//!
 //! Default data: the REMUS 100 diagonal (`marine::reduced::Auv5::remus100`). RK4 with substeps of
 //! at most `h_max`. The crate `auv5-fmu` exports it.
 #![forbid(unsafe_code)]
 
 mod doc;
+pub mod params;
 mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
@@ -53,17 +57,8 @@ impl Config {
         use vr::*;
         let r = |vr: u32| s.real[vr as usize];
         let model = Auv5 {
-            m11: r(M11),
-            m22: r(M22),
-            m33: r(M33),
-            m55: r(M55),
-            m66: r(M66),
-            d11: r(D11),
-            d22: r(D22),
-            d33: r(D33),
-            d55: r(D55),
-            d66: r(D66),
             k_theta: r(K_THETA),
+            ..params::DiagonalParams { base: M11 }.parse(s)?
         };
         model.check()?;
         let h_max = r(H_MAX);
@@ -78,6 +73,33 @@ impl Config {
         use vr::*;
         [TAU_X, TAU_Y, TAU_Z, TAU_M, TAU_N].map(|v| s.real[v as usize])
     }
+
+    /// The state derivative in the current `v_c` (NED): the 5-DOF equations for the velocity
+    /// relative to the water (the state), the kinematics plus `v_c`.
+    fn derivative(&self, x: &X, tau: &[f64; 5], v_c: &[f64; 3]) -> X {
+        let mut d = self.model.derivative(x, tau, self.u_c);
+        for i in 0..3 {
+            d[i] += v_c[i];
+        }
+        d
+    }
+}
+
+/// The current in the body frame, `R^T v_c` with `R = Rz(psi) Ry(theta)`, and its rate for
+/// the Euler rates `theta'`, `psi'` (constant `v_c`).
+fn current_body(theta: f64, psi: f64, theta_dot: f64, psi_dot: f64, v_c: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    // a = Rz^T v_c, a' = psi' [a2, -a1, 0]; b = Ry^T a
+    let a = [cp * v_c[0] + sp * v_c[1], -sp * v_c[0] + cp * v_c[1], v_c[2]];
+    let da = [psi_dot * a[1], -psi_dot * a[0], 0.0];
+    let b = [ct * a[0] - st * a[2], a[1], st * a[0] + ct * a[2]];
+    let db = [
+        ct * da[0] - st * da[2] + theta_dot * (-st * a[0] - ct * a[2]),
+        da[1],
+        st * da[0] + ct * da[2] + theta_dot * (ct * a[0] - st * a[2]),
+    ];
+    (b, db)
 }
 
 impl Auv5Plant {
@@ -155,7 +177,8 @@ impl Model for Auv5Plant {
             .as_ref()
             .ok_or_else(|| err("model used before initialization".into()))?;
         let tau = Config::tau(s);
-        let y = rk4::step(&self.x, t, dt, |_, x| cfg.model.derivative(x, &tau, cfg.u_c));
+        let v_c = s.vec3(vr::V_C);
+        let y = rk4::step(&self.x, t, dt, |_, x| cfg.derivative(x, &tau, &v_c));
         if y.iter().any(|v| !v.is_finite()) || y[3].cos().abs() < 1e-6 {
             return Err(ModelError::Discard(format!(
                 "state not finite or pitch at +-90 deg (theta = {} rad, where psi' = r/cos(theta) is singular) after a step of \
@@ -172,17 +195,19 @@ impl Model for Auv5Plant {
         let Some(cfg) = self.cfg.as_ref() else { return };
         let x = &self.x;
         let tau = Config::tau(s);
-        let d = cfg.model.derivative(x, &tau, cfg.u_c);
+        let v_c = s.vec3(V_C);
+        let d = cfg.derivative(x, &tau, &v_c);
+        let (c, dc) = current_body(x[3], x[4], d[3], d[4], &v_c);
         let u = cfg.u_c.unwrap_or(x[5]);
         s.set_vec3(P, [x[0], x[1], x[2]]);
         let psi = marine::wrap_pi(x[4]);
         s.set_vec3(EULER, [0.0, x[3], psi]);
         s.real[Q as usize..Q as usize + 4].copy_from_slice(&quat::from_euler_zyx(0.0, x[3], x[4]));
-        let nu = [u, x[6], x[7], 0.0, x[8], x[9]];
+        let nu = [u + c[0], x[6] + c[1], x[7] + c[2], 0.0, x[8], x[9]];
         s.real[NU as usize..NU as usize + 6].copy_from_slice(&nu);
         s.set_vec3(V_WORLD, [d[0], d[1], d[2]]);
-        s.real[U as usize] = (u * u + x[6] * x[6] + x[7] * x[7]).sqrt();
-        let nu_dot = [d[5], d[6], d[7], 0.0, d[8], d[9]];
+        s.real[U as usize] = (nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2]).sqrt();
+        let nu_dot = [d[5] + dc[0], d[6] + dc[1], d[7] + dc[2], 0.0, d[8], d[9]];
         s.real[NU_DOT as usize..NU_DOT as usize + 6].copy_from_slice(&nu_dot);
     }
 

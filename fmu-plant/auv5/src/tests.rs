@@ -121,3 +121,71 @@ fn pitch_at_ninety_degrees_is_refused() {
     let e = Sim::new(|s| s.real[vr::M22 as usize] = 0.0).unwrap_err();
     assert!(e.to_string().contains("m22"), "{e}");
 }
+
+#[test]
+fn a_constant_current_carries_the_vehicle_and_leaves_the_relative_motion_unchanged() {
+    // Fossen's relative-velocity form for a constant irrotational current: the motion relative
+    // to the water is that of still water, the position is shifted by v_c t.
+    let v_c = [0.3, -0.2, 0.05];
+    let set = |s: &mut Store, c: [f64; 3]| {
+        s.real[vr::THETA0 as usize] = 0.2;
+        s.real[vr::PSI0 as usize] = 0.4;
+        s.real[vr::NU0_V as usize] = 0.1;
+        s.real[vr::U_C as usize] = 0.05; // below the Munk instability (first test)
+        s.real[vr::TAU_M as usize] = 0.2;
+        s.real[vr::TAU_N as usize] = -0.2;
+        s.real[vr::V_C as usize..vr::V_C as usize + 3].copy_from_slice(&c);
+    };
+    let mut still = Sim::new(|s| set(s, [0.0; 3])).unwrap();
+    let mut moving = Sim::new(|s| set(s, v_c)).unwrap();
+    let h = 0.05;
+    for k in 1..=100 {
+        still.step(h).unwrap();
+        moving.step(h).unwrap();
+        let t = k as f64 * h;
+        let (a, b) = (still.vec3(vr::P), moving.vec3(vr::P));
+        for i in 0..3 {
+            let e = (b[i] - a[i] - v_c[i] * t).abs();
+            assert!(e < 1e-12 * (1.0 + a[i].abs() + t), "p[{i}] at {t} s: {e}");
+        }
+        for v in [vr::EULER + 1, vr::EULER + 2, vr::NU + 4, vr::NU + 5] {
+            assert!((still.real(v) - moving.real(v)).abs() < 1e-12);
+        }
+    }
+    // the outputs are over ground: R nu = v_world, and nu_dot is the rate of the output nu
+    let (th, r) = (moving.real(vr::EULER + 1), moving.real(vr::NU + 5));
+    assert!(
+        th.abs() > 0.05 && th.abs() < 1.0 && r.abs() > 0.005 && r.abs() < 1.0,
+        "theta {th}, r {r}"
+    );
+    let (th, psi) = (moving.real(vr::EULER + 1), moving.real(vr::EULER + 2));
+    let r = nalgebra::Rotation3::from_euler_angles(0.0, th, psi);
+    let nu = nalgebra::Vector3::new(moving.real(vr::NU), moving.real(vr::NU + 1), moving.real(vr::NU + 2));
+    let vw = r * nu;
+    let out = moving.vec3(vr::V_WORLD);
+    for i in 0..3 {
+        assert!(
+            (vw[i] - out[i]).abs() < 1e-12,
+            "v_world[{i}]: {} vs {} (theta {th}, psi {psi})",
+            vw[i],
+            out[i]
+        );
+    }
+    // central difference of the output nu against nu_dot
+    let dt = 1e-4;
+    let before: [f64; 3] = std::array::from_fn(|i| moving.real(vr::NU + i as u32));
+    moving.step(dt).unwrap();
+    let nu_dot: [f64; 3] = std::array::from_fn(|i| moving.real(vr::NU_DOT + i as u32));
+    moving.step(dt).unwrap();
+    for i in 0..3 {
+        let fd = (moving.real(vr::NU + i as u32) - before[i]) / (2.0 * dt);
+        assert!(
+            (fd - nu_dot[i]).abs() < 1e-6 * (1.0 + nu_dot[i].abs()),
+            "nu_dot[{i}]: {fd} vs {}",
+            nu_dot[i]
+        );
+    }
+    // the declared direct feedthrough, at this generic attitude in the current
+    // (nu_dot[1] declares tau[1] for the dynamic-surge option; constant surge ignores it)
+    moving.check_feedthrough(&["nu_dot[1]"]);
+}

@@ -35,6 +35,7 @@ pub mod vr {
     pub const TAU_Z: u32 = 102;
     pub const TAU_M: u32 = 103;
     pub const TAU_N: u32 = 104;
+    pub const V_C: u32 = 105; // 105..=107
     // Real outputs
     pub const P: u32 = 200; // 200..=202
     pub const Q: u32 = 203; // 203..=206
@@ -48,50 +49,20 @@ pub mod vr {
 }
 
 const NED: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
+/// The current inputs that the body-frame velocity components over ground `R^T v_c` (and their
+/// rates) depend on: the sway component does not see the vertical current (no roll).
+const CURRENT: [&[&str]; 3] = [
+    &["v_c[1]", "v_c[2]", "v_c[3]"],
+    &["v_c[1]", "v_c[2]"],
+    &["v_c[1]", "v_c[2]", "v_c[3]"],
+];
 
 /// The table.
 pub fn table() -> Vec<Variable> {
     use vr::*;
     let d = Auv5::remus100();
     let mut t = Vec::new();
-    let mass = [
-        (M11, "m11", "surge", d.m11, "kg"),
-        (M22, "m22", "sway", d.m22, "kg"),
-        (M33, "m33", "heave", d.m33, "kg"),
-        (M55, "m55", "pitch", d.m55, "kg.m2"),
-        (M66, "m66", "yaw", d.m66, "kg.m2"),
-    ];
-    for (vr, n, dof, v, unit) in mass {
-        t.push(
-            Variable::parameter(
-                vr,
-                n,
-                &format!("Inertia in {dof} including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)"),
-                v,
-            )
-            .unit(unit)
-            .min(1e-9),
-        );
-    }
-    let damp = [
-        (D11, "d11", "surge", d.d11, "N.s/m"),
-        (D22, "d22", "sway", d.d22, "N.s/m"),
-        (D33, "d33", "heave", d.d33, "N.s/m"),
-        (D55, "d55", "pitch", d.d55, "N.m.s/rad"),
-        (D66, "d66", "yaw", d.d66, "N.m.s/rad"),
-    ];
-    for (vr, n, dof, v, unit) in damp {
-        t.push(
-            Variable::parameter(
-                vr,
-                n,
-                &format!("Linear damping in {dof}, >= 0 (default: REMUS 100 low-speed linear damping)"),
-                v,
-            )
-            .unit(unit)
-            .min(0.0),
-        );
-    }
+    t.extend(crate::params::DiagonalParams { base: M11 }.variables());
     t.push(
         Variable::parameter(
             K_THETA,
@@ -174,6 +145,19 @@ pub fn table() -> Vec<Variable> {
     for (vr, n, what, unit) in inputs {
         t.push(Variable::input(vr, n, &format!("{what}, body frame"), 0.0).unit(unit));
     }
+    t.extend(vector(V_C, "v_c", 3, |vr, n, i| {
+        Variable::input(
+            vr,
+            n,
+            &format!(
+                "Ocean current velocity, NED, {} (constant and irrotational: the equations hold for the velocity \
+                 relative to the water, the kinematics add v_c)",
+                NED[i]
+            ),
+            0.0,
+        )
+        .unit("m/s")
+    }));
     t.extend(vector(P, "p", 3, |vr, n, i| {
         Variable::output(vr, n, &format!("Position, NED, {}", NED[i])).unit("m")
     }));
@@ -204,26 +188,39 @@ pub fn table() -> Vec<Variable> {
         Variable::output(
             vr,
             n,
-            &format!("Body velocity {} ({}), FRD body frame", dof[i].0, dof[i].1),
+            &format!(
+                "Body velocity over ground {} ({}), FRD body frame (with a current: the velocity relative to the water plus \
+                 R^T v_c)",
+                dof[i].0, dof[i].1
+            ),
         )
         .unit(dof[i].2)
+        .feedthrough(if i < 3 { CURRENT[i] } else { &[] })
     }));
     t.extend(vector(V_WORLD, "v_world", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Velocity over ground, NED, {}", NED[i])).unit("m/s")
+        Variable::output(vr, n, &format!("Velocity over ground, NED, {}", NED[i]))
+            .unit("m/s")
+            .feedthrough(&[format!("v_c[{}]", i + 1)])
     }));
-    t.push(Variable::output(U, "U", "Speed |[u, v, w]|").unit("m/s"));
+    t.push(
+        Variable::output(U, "U", "Speed over ground |[u, v, w]| of the output nu")
+            .unit("m/s")
+            .feedthrough(CURRENT[0]),
+    );
     t.extend(vector(NU_DOT, "nu_dot", 6, |vr, n, i| {
         let deps: Vec<&str> = match i {
-            0 => vec!["tau[1]"],
-            1 => vec!["tau[2]"],
-            2 => vec!["tau[3]"],
+            0..=2 => [&[["tau[1]", "tau[2]", "tau[3]"][i]][..], CURRENT[i]].concat(),
             4 => vec!["tau[5]"],
             5 => vec!["tau[6]"],
             _ => vec![],
         };
-        Variable::output(vr, n, &format!("Body acceleration d{}/dt ({})", dof[i].0, dof[i].1))
-            .unit(if i < 3 { "m/s2" } else { "rad/s2" })
-            .feedthrough(&deps)
+        Variable::output(
+            vr,
+            n,
+            &format!("Body acceleration d{}/dt ({}) of the output nu", dof[i].0, dof[i].1),
+        )
+        .unit(if i < 3 { "m/s2" } else { "rad/s2" })
+        .feedthrough(&deps)
     }));
     t
 }
