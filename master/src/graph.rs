@@ -95,21 +95,32 @@ impl DependencyGraph {
         for c in &system.connections {
             let a = node_of(c.from, NodeKind::Output, &mut nodes);
             let b = node_of(c.to, NodeKind::Input, &mut nodes);
-            edges.push((a, b));
-        }
-        // Feedthrough edges inside each component.
-        for (i, u) in nodes.iter().enumerate() {
-            if u.kind != NodeKind::Input {
-                continue;
+            // A delayed link delivers what was sent earlier: no edge within the instant.
+            if !c.delayed {
+                edges.push((a, b));
             }
-            for (j, y) in nodes.iter().enumerate() {
-                if y.kind == NodeKind::Output
-                    && y.var.component == u.var.component
-                    && system
-                        .description(u.var.component)
-                        .depends_directly(y.var.variable, u.var.variable)
-                {
-                    edges.push((i, j));
+        }
+        // Feedthrough edges inside each component (nodes grouped by component, so the cost is
+        // linear in the system size for components of bounded size).
+        let mut by_component: Vec<Vec<usize>> = vec![Vec::new(); system.components.len()];
+        for (i, u) in nodes.iter().enumerate() {
+            by_component[u.var.component].push(i);
+        }
+        for group in &by_component {
+            for &i in group {
+                let u = nodes[i];
+                if u.kind != NodeKind::Input {
+                    continue;
+                }
+                for &j in group {
+                    let y = nodes[j];
+                    if y.kind == NodeKind::Output
+                        && system
+                            .description(u.var.component)
+                            .depends_directly(y.var.variable, u.var.variable)
+                    {
+                        edges.push((i, j));
+                    }
                 }
             }
         }
@@ -213,9 +224,10 @@ impl DependencyGraph {
     pub fn component_order(&self, system: &ResolvedSystem) -> Vec<usize> {
         let n = system.components.len();
         let mut succ = vec![BTreeSet::new(); n];
+        let connected_outputs: std::collections::HashSet<VarId> = system.connections.iter().map(|k| k.from).collect();
         for c in &system.connections {
             let (a, b) = (c.from.component, c.to.component);
-            if a == b {
+            if a == b || c.delayed {
                 continue;
             }
             let d = system.description(b);
@@ -223,10 +235,10 @@ impl DependencyGraph {
             // with direct feedthrough (a plant's acceleration, say) does not make B's step
             // depend on A's newest values, and counting it would create false cycles.
             let connected = |o: usize| {
-                system
-                    .connections
-                    .iter()
-                    .any(|k| k.from.component == b && k.from.variable == o)
+                connected_outputs.contains(&VarId {
+                    component: b,
+                    variable: o,
+                })
             };
             let feeds_through = d.variables.iter().enumerate().any(|(o, v)| {
                 v.causality == crate::slave::Causality::Output && d.depends_directly(o, c.to.variable) && connected(o)

@@ -37,6 +37,7 @@ pub mod app;
 pub mod graph;
 #[allow(unsafe_code)]
 pub mod import;
+pub mod link;
 pub mod mock;
 pub mod observer;
 pub mod results;

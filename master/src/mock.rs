@@ -11,6 +11,7 @@
 //! | [`Ramp`] `y = a + b t` | `y` out (0), `a` par (1), `b` par (2) | none |
 //! | [`Counter`] | Integer `n` out (0) = steps taken, Boolean `odd` out (0) | none |
 //! | [`IntDouble`] | Integer `u` in (0), Integer `y` out (1) = 2 u | `y` on `u` |
+//! | [`Pair`] | `u` in (0), `v` in (1), `y` out (2) = u, `z` out (3) = v | `y` on `u`, `z` on `v` |
 
 use std::sync::{Arc, Mutex};
 
@@ -48,6 +49,38 @@ pub trait MockModel: Send + Sync + 'static {
 
 fn real(name: &str, vr: ValueReference, causality: Causality) -> VariableDescription {
     VariableDescription::new(name, VariableType::Real, vr, causality)
+}
+
+/// Two pass-throughs, `y = u` and `z = v` (a receiver with a data and a status input).
+#[derive(Debug, Clone, Copy)]
+pub struct Pair;
+
+impl MockModel for Pair {
+    fn description(&self) -> SlaveDescription {
+        SlaveDescription {
+            model_name: "Pair".into(),
+            variables: vec![
+                real("u", 0, Causality::Input),
+                real("v", 1, Causality::Input),
+                real("y", 2, Causality::Output),
+                real("z", 3, Causality::Output),
+            ],
+            can_save_state: true,
+            can_interpolate_inputs: false,
+            output_dependencies: vec![(2, Dependencies::Only(vec![0])), (3, Dependencies::Only(vec![1]))],
+        }
+    }
+    fn start(&self) -> Vars {
+        Vars {
+            r: vec![0.0, 0.0, 0.0, 0.0],
+            ..Vars::default()
+        }
+    }
+    fn outputs(&self, v: &mut Vars, _t: f64) {
+        v.r[2] = v.r[0];
+        v.r[3] = v.r[1];
+    }
+    fn step(&self, _v: &mut Vars, _t: f64, _h: f64) {}
 }
 
 /// `x' = u`; the input is held over a step, or followed linearly when an input derivative was

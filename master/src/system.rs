@@ -12,6 +12,7 @@ use std::sync::Arc;
 
 use thiserror::Error;
 
+use crate::link::LinkSpec;
 use crate::slave::{Causality, SlaveDescription, SlaveFactory, Value, ValueReference, VariableType};
 
 /// `y_to = factor * y_from + offset`, applied to a Real connection (SSP LinearTransformation).
@@ -99,6 +100,8 @@ pub struct Connection {
     pub to: Endpoint,
     /// Applied to Real values on the way.
     pub transform: LinearTransformation,
+    /// A communication link (delay, sampling, loss, switching; see [`crate::link`]).
+    pub link: Option<LinkSpec>,
 }
 
 /// A component: a named instance of a model.
@@ -259,6 +262,16 @@ pub enum SystemError {
     /// Empty system.
     #[error("the system has no components")]
     Empty,
+    /// A link that cannot be used.
+    #[error("{}connection {connection}: link: {message}", if origin.is_empty() { String::new() } else { format!("{origin}: ") })]
+    Link {
+        /// `from -> to`.
+        connection: String,
+        /// Where the link is declared (`file:line`), may be empty.
+        origin: String,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 /// A co-simulation system under construction.
@@ -337,14 +350,35 @@ impl System {
             from: Endpoint::parse(from)?,
             to: Endpoint::parse(to)?,
             transform,
+            link: None,
         });
+        Ok(())
+    }
+
+    /// Connects `from` to `to` through a communication link (see [`crate::link`]).
+    pub fn connect_linked(&mut self, from: &str, to: &str, link: LinkSpec) -> Result<(), SystemError> {
+        self.connect_with(from, to, LinearTransformation::IDENTITY)?;
+        if let Some(c) = self.connections.last_mut() {
+            c.link = Some(link);
+        }
         Ok(())
     }
 
     /// Connects two endpoints given as (component, variable) pairs: no parsing, so names
     /// may contain dots.
-    pub fn connect_endpoints(&mut self, from: Endpoint, to: Endpoint, transform: LinearTransformation) {
-        self.connections.push(Connection { from, to, transform });
+    pub fn connect_endpoints(
+        &mut self,
+        from: Endpoint,
+        to: Endpoint,
+        transform: LinearTransformation,
+    ) -> &mut Connection {
+        self.connections.push(Connection {
+            from,
+            to,
+            transform,
+            link: None,
+        });
+        self.connections.last_mut().expect("just pushed")
     }
 
     /// The components, in declaration order.
@@ -449,8 +483,10 @@ impl System {
                 to,
                 variable_type: fv.variable_type,
                 transform: c.transform,
+                delayed: c.link.as_ref().is_some_and(|l| !l.is_instantaneous()),
             });
         }
+        let links = self.resolve_links(&lookup, &descriptions, &mut fed_by)?;
 
         let mut components = Vec::with_capacity(self.components.len());
         for (i, c) in self.components.iter().enumerate() {
@@ -491,8 +527,87 @@ impl System {
         Ok(ResolvedSystem {
             components,
             connections,
+            links,
         })
     }
+
+    fn resolve_links(
+        &self,
+        lookup: &dyn Fn(&Endpoint, &str) -> Result<VarId, SystemError>,
+        descriptions: &[&SlaveDescription],
+        fed_by: &mut HashMap<VarId, usize>,
+    ) -> Result<Vec<ResolvedLink>, SystemError> {
+        let mut links = Vec::new();
+        for (ci, c) in self.connections.iter().enumerate() {
+            let Some(spec) = &c.link else { continue };
+            let err = |message: String| SystemError::Link {
+                connection: format!("{} -> {}", c.from, c.to),
+                origin: spec.origin.clone(),
+                message,
+            };
+            spec.validate().map_err(err)?;
+            let context = format!("connection {} -> {}", c.from, c.to);
+            let to = lookup(&c.to, &context)?;
+            let tv = &descriptions[to.component].variables[to.variable];
+            if tv.variable_type != VariableType::Real {
+                return Err(err(format!(
+                    "links carry Real values; {} is {}",
+                    c.to, tv.variable_type
+                )));
+            }
+            let receiver = &self.components[to.component];
+            if receiver.step_multiple != 1 {
+                return Err(err(format!(
+                    "the receiving component '{}' has step multiple {}; links need a receiver \
+                     stepping every base step",
+                    receiver.name, receiver.step_multiple
+                )));
+            }
+            let status = match &spec.status {
+                None => None,
+                Some(name) => {
+                    let ep = Endpoint::new(c.to.component.clone(), name.clone());
+                    let s = lookup(&ep, &format!("{context}: link status"))?;
+                    let v = &descriptions[s.component].variables[s.variable];
+                    if v.causality != Causality::Input || v.variable_type != VariableType::Real {
+                        return Err(err(format!(
+                            "status target {ep} must be a Real input, it is a {} {}",
+                            v.variable_type, v.causality
+                        )));
+                    }
+                    if let Some(&other) = fed_by.get(&s) {
+                        let k = &self.connections[other];
+                        return Err(err(format!(
+                            "status target {ep} is already fed by {} -> {}",
+                            k.from, k.to
+                        )));
+                    }
+                    fed_by.insert(s, ci);
+                    Some(s)
+                }
+            };
+            links.push(ResolvedLink {
+                connection: ci,
+                name: format!("{}->{}", c.from, c.to),
+                spec: spec.clone(),
+                status,
+            });
+        }
+        Ok(links)
+    }
+}
+
+/// A link after validation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResolvedLink {
+    /// Index into [`ResolvedSystem::connections`].
+    pub connection: usize,
+    /// `from->to`, the link's identity for the loss process.
+    pub name: String,
+    /// The declaration.
+    pub spec: LinkSpec,
+    /// The status input, a Real input of the receiving component.
+    pub status: Option<VarId>,
 }
 
 /// A variable by indices: component index and variable index in its description.
@@ -538,6 +653,8 @@ pub struct ResolvedConnection {
     pub variable_type: VariableType,
     /// Transformation (identity unless Real).
     pub transform: LinearTransformation,
+    /// Carries a link with a delay: no direct feedthrough within the instant.
+    pub delayed: bool,
 }
 
 /// A validated system, every name resolved.
@@ -547,6 +664,8 @@ pub struct ResolvedSystem {
     pub components: Vec<ResolvedComponent>,
     /// Connections, in declaration order.
     pub connections: Vec<ResolvedConnection>,
+    /// Links, in connection order.
+    pub links: Vec<ResolvedLink>,
 }
 
 impl ResolvedSystem {

@@ -57,7 +57,16 @@ impl Observer for Null {
 }
 
 fn allocations_of_run(stop: f64, scheme: tern_master::algorithm::Scheme, e: Extrapolation) -> u64 {
-    let sim = Simulation::new(&wide_system(), config_all(stop, 0.01, scheme, e)).unwrap();
+    allocations_of(&wide_system(), stop, scheme, e)
+}
+
+fn allocations_of(
+    system: &tern_master::System,
+    stop: f64,
+    scheme: tern_master::algorithm::Scheme,
+    e: Extrapolation,
+) -> u64 {
+    let sim = Simulation::new(system, config_all(stop, 0.01, scheme, e)).unwrap();
     let mut null = Null(0);
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     sim.run(&mut [&mut null]).unwrap();
@@ -79,5 +88,33 @@ fn steps_do_not_allocate() {
                 long as i64 - short as i64
             );
         }
+    }
+    linked_steps_do_not_allocate();
+}
+
+/// Part of `steps_do_not_allocate`: the allocation counter is global, so the checks must not
+/// run as parallel tests.
+fn linked_steps_do_not_allocate() {
+    use tern_master::link::LinkSpec;
+    use tern_master::mock::{MockFactory, Pair, Ramp};
+    let mut s = tern_master::System::new();
+    s.add_component("src", MockFactory::new(Ramp { a: 0.0, b: 1.0 }).shared())
+        .unwrap();
+    s.add_component("rx", MockFactory::new(Pair).shared()).unwrap();
+    let spec = LinkSpec {
+        delay: 0.3,
+        period: Some(0.02),
+        loss: 0.2,
+        seed: 5,
+        status: Some("v".into()),
+        switches: vec![(0.5, false), (1.0, true), (4.0, false), (5.0, true)],
+        origin: String::new(),
+    };
+    s.connect_linked("src.y", "rx.u", spec).unwrap();
+    allocations_of(&s, 0.1, jacobi(2), Extrapolation::Constant);
+    for scheme in [GS, jacobi(1), jacobi(2)] {
+        let short = allocations_of(&s, 3.0, scheme, Extrapolation::Constant);
+        let long = allocations_of(&s, 6.0, scheme, Extrapolation::Constant);
+        assert_eq!(short, long, "{scheme:?}: links allocate per step");
     }
 }

@@ -18,8 +18,9 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicI64, AtomicU8, AtomicU64, Ordering};
 
 use super::barrier::SpinBarrier;
-use super::plan::{Batch, CompPlan, Plan};
+use super::plan::{Batch, CompPlan, LinkUse, Plan};
 use super::{Extrapolation, LoopSolver, RunError};
+use crate::link::Link;
 use crate::slave::{Call, FailureStatus, Slave, SlaveError, SlaveFailure, SlaveResult, StepOutcome, VariableType};
 use crate::system::ResolvedSystem;
 use crate::time::{Ticks, TimeGrid};
@@ -344,6 +345,8 @@ pub(crate) struct Local<'p> {
     derivatives: Vec<f64>,
     ints: Vec<i32>,
     bools: Vec<bool>,
+    /// The links this component receives through (state on the receiver's thread).
+    links: Vec<Link>,
 }
 
 impl std::fmt::Debug for Local<'_> {
@@ -400,8 +403,10 @@ impl<'p> Local<'p> {
         );
     }
 
-    /// Sets the inputs of `b` from the bus, for this component's current time.
-    fn set_batch(&mut self, ctx: &Ctx<'_>, member: &Member<'_>, b: &Batch) {
+    /// Sets the inputs of `b` from the bus, for this component's current time. In the exchange
+    /// (`exchange`), links deliver the value for this instant; outside it (Gauss-Seidel's set
+    /// before a step) they give the value they hold.
+    fn set_batch(&mut self, ctx: &Ctx<'_>, member: &Member<'_>, b: &Batch, exchange: bool) {
         if self.failed {
             return;
         }
@@ -411,8 +416,19 @@ impl<'p> Local<'p> {
         let result = match b.vtype {
             VariableType::Real => {
                 for i in 0..n {
-                    let v = ctx.input_value(b.slots[i], b.src_comp[i], tau);
-                    self.reals[i] = b.transforms[i].apply(v);
+                    self.reals[i] = match b.links[i] {
+                        LinkUse::None => b.transforms[i].apply(ctx.input_value(b.slots[i], b.src_comp[i], tau)),
+                        LinkUse::Data(l) => {
+                            let link = &mut self.links[l as usize];
+                            if exchange {
+                                let v = b.transforms[i].apply(ctx.input_value(b.slots[i], b.src_comp[i], tau));
+                                link.deliver(tau, v)
+                            } else {
+                                link.output()
+                            }
+                        }
+                        LinkUse::Status(l) => self.links[l as usize].status(tau),
+                    };
                 }
                 let slave = &mut self.slave;
                 let values = &self.reals[..n];
@@ -420,8 +436,11 @@ impl<'p> Local<'p> {
                     Err(e) => Err((Call::SetReal, e)),
                     Ok(()) if self.plan.can_interpolate_inputs && ctx.extrapolation == Extrapolation::Linear => {
                         for i in 0..n {
-                            let d = ctx.input_derivative(b.slots[i], b.src_comp[i], tau);
-                            self.derivatives[i] = b.transforms[i].factor * d;
+                            self.derivatives[i] = if b.links[i] == LinkUse::None {
+                                b.transforms[i].factor * ctx.input_derivative(b.slots[i], b.src_comp[i], tau)
+                            } else {
+                                0.0 // a link holds its value between deliveries
+                            };
                         }
                         let slave = &mut self.slave;
                         let ders = &self.derivatives[..n];
@@ -588,6 +607,27 @@ impl<'p> Local<'p> {
         self.history_time = self.time;
     }
 
+    /// Delayed links: record the sources' values at this communication point; at the start
+    /// time the input gets the source's initial value, now known.
+    fn sample_links(&mut self, ctx: &Ctx<'_>, member: &Member<'_>) {
+        let t = self.time.0;
+        let at_start = self.time <= ctx.grid.start;
+        for (i, &(_, slot, tr, vr)) in self.plan.links.iter().enumerate() {
+            let link = &mut self.links[i];
+            if link.delay_ticks() == 0 {
+                continue;
+            }
+            link.sample(t, tr.apply(decode_f64(ctx.bus.cur[slot].load(RELAXED))));
+            if at_start && !self.failed {
+                let v = [link.output()];
+                let slave = &mut self.slave;
+                if let Err(e) = guarded(|| slave.set_real(&[vr], &v)) {
+                    self.fail(ctx, member, Call::SetReal, self.time, e);
+                }
+            }
+        }
+    }
+
     fn publish_counters(&self, ctx: &Ctx<'_>) {
         ctx.steps[self.c].store(self.steps, RELAXED);
         ctx.warnings[self.c].store(self.warnings, RELAXED);
@@ -634,6 +674,7 @@ fn instantiate<'p>(ctx: &Ctx<'p>, member: &Member<'_>, comps: &[usize], locals: 
             derivatives: vec![0.0; n],
             ints: vec![0; n],
             bools: vec![false; n],
+            links: plan.link_models.clone(),
         };
         ctx.bus.cur_t[c].store(start.0, RELAXED);
         ctx.bus.prev_t[c].store(NO_TIME, RELAXED);
@@ -687,7 +728,7 @@ fn exchange(
                 }
                 let plan = local.plan;
                 for b in &plan.stage_sets[stage] {
-                    local.set_batch(ctx, member, b);
+                    local.set_batch(ctx, member, b, true);
                 }
                 for b in &plan.stage_gets[stage] {
                     local.get_batch(ctx, member, b, Target::Cur);
@@ -700,6 +741,17 @@ fn exchange(
         }
         for &l in &ctx.plan.loops_at_stage[stage] {
             solve_loop(ctx, locals, member, leader.as_deref_mut(), l, activity);
+        }
+    }
+    if ctx.plan.delayed_links {
+        // Delayed links sample their sources once every value of the instant is on the bus.
+        member.sync();
+        if !member.skip(ctx) {
+            for local in locals.iter_mut() {
+                if ctx.active(local.c, activity) {
+                    local.sample_links(ctx, member);
+                }
+            }
         }
     }
 }
@@ -726,7 +778,7 @@ fn solve_loop(
                 let plan = local.plan;
                 for (_, sets) in plan.loop_sets.iter().filter(|(x, _)| *x == l) {
                     for b in sets {
-                        local.set_batch(ctx, member, b);
+                        local.set_batch(ctx, member, b, true);
                     }
                 }
                 for (_, gets) in plan.loop_gets.iter().filter(|(x, _)| *x == l) {
@@ -759,7 +811,7 @@ fn solve_loop(
                     let plan = local.plan;
                     for (_, sets) in plan.loop_sets.iter().filter(|(x, _)| *x == l) {
                         for b in sets {
-                            local.set_batch(ctx, member, b);
+                            local.set_batch(ctx, member, b, true);
                         }
                     }
                 }
@@ -1008,7 +1060,7 @@ pub(crate) fn execute<'p>(
                         if let Some(end) = ctx.step_end(at, c) {
                             let plan = local.plan;
                             for b in &plan.all_sets {
-                                local.set_batch(ctx, member, b);
+                                local.set_batch(ctx, member, b, false);
                             }
                             local.do_step(ctx, member, end, no_set_prior);
                             local.advance_history(ctx);

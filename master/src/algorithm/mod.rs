@@ -12,7 +12,8 @@
 //!   after its step its connected outputs are read.
 //! - **Jacobi**: every component steps from the values of the previous exchange, in parallel on
 //!   worker threads that are created once per run (each worker instantiates its own slaves:
-//!   FMU instances are not `Send`). Components are spread over the threads round-robin; results
+//!   FMU instances are not `Send`). Components are spread over the threads in contiguous blocks
+//!   of the declaration order; results
 //!   are bit-identical for any number of threads, because the control flow and every value do
 //!   not depend on which thread owns which component.
 //!
@@ -352,7 +353,7 @@ impl Simulation {
         let resolved = system.resolve()?;
         let graph = DependencyGraph::new(&resolved);
         let order = graph.component_order(&resolved);
-        let plan = Plan::new(&resolved, &graph, &config.record);
+        let mut plan = Plan::new(&resolved, &graph, &config.record);
 
         let ls = config.loop_solver;
         if ls.max_iterations == 0 {
@@ -399,6 +400,7 @@ impl Simulation {
                         step.as_secs_f64()
                     )));
                 }
+                plan.attach_links(&resolved, config.start, step)?;
                 (grid, (interval.0 / step.0) as u64)
             }
             Stepping::Variable(vs) => {
@@ -431,6 +433,13 @@ impl Simulation {
                         "variable step: component '{}' has step multiple {}; multi-rate needs a \
                          fixed step",
                         c.name, c.step_multiple
+                    )));
+                }
+                if let Some(l) = resolved.links.first() {
+                    return Err(RunError::Config(format!(
+                        "variable step: connection {} carries a communication link; links need a \
+                         fixed step",
+                        l.name
                     )));
                 }
                 if let Some(c) = plan.comps.iter().find(|c| !c.can_save_state) {
@@ -546,10 +555,13 @@ impl Simulation {
 
     fn run_threaded(&self, ctx: &Ctx<'_>, observers: &mut [&mut dyn Observer]) -> Result<RunSummary, RunError> {
         let threads = self.threads;
-        let mut assignment = vec![Vec::new(); threads];
-        for c in 0..self.plan.comps.len() {
-            assignment[c % threads].push(c);
-        }
+        // Contiguous blocks of the declaration order: a fleet declared vehicle by vehicle
+        // (plant, controller, plant, ...) gives every thread the same mix of models, where
+        // round-robin would give one thread all plants and the other all controllers.
+        let n = self.plan.comps.len();
+        let assignment: Vec<Vec<usize>> = (0..threads)
+            .map(|t| (t * n / threads..(t + 1) * n / threads).collect())
+            .collect();
         // The calling thread is one of the `threads` workers (it owns the first group) and also
         // the leader; `threads - 1` more are spawned.
         let barrier = SpinBarrier::new(threads);

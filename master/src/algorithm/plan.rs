@@ -5,7 +5,10 @@
 //! algebraic loop, the batches of the loop's inputs and outputs; and the batches of its recorded
 //! variables. Nothing here is looked up by name while the simulation runs.
 
+use std::collections::HashMap;
+
 use crate::graph::{DependencyGraph, NodeKind};
+use crate::link::Link;
 use crate::observer::{Column, RecordFilter};
 use crate::slave::{Causality, Value, ValueReference, VariableType};
 use crate::system::{LinearTransformation, ResolvedSystem};
@@ -21,6 +24,19 @@ pub(crate) struct Batch {
     pub src_comp: Vec<usize>,
     /// For input batches: the transformation of each connection.
     pub transforms: Vec<LinearTransformation>,
+    /// For input batches: whether the value comes through one of the component's links.
+    pub links: Vec<LinkUse>,
+}
+
+/// How an input item uses a link of its component (index into [`CompPlan::links`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LinkUse {
+    /// A plain connection.
+    None,
+    /// The value delivered by the link.
+    Data(u32),
+    /// The link's status (1.0 up, 0.0 down).
+    Status(u32),
 }
 
 impl Batch {
@@ -31,6 +47,7 @@ impl Batch {
             slots: Vec::new(),
             src_comp: Vec::new(),
             transforms: Vec::new(),
+            links: Vec::new(),
         }
     }
 
@@ -47,6 +64,7 @@ struct Item {
     slot: usize,
     src_comp: usize,
     transform: LinearTransformation,
+    link: LinkUse,
 }
 
 fn batches(items: &[Item]) -> Vec<Batch> {
@@ -58,6 +76,7 @@ fn batches(items: &[Item]) -> Vec<Batch> {
             b.slots.push(it.slot);
             b.src_comp.push(it.src_comp);
             b.transforms.push(it.transform);
+            b.links.push(it.link);
         }
         if !b.vrs.is_empty() {
             out.push(b);
@@ -91,6 +110,11 @@ pub(crate) struct CompPlan {
     pub record: Vec<Batch>,
     /// Largest batch, for scratch buffers.
     pub max_batch: usize,
+    /// The links this component receives through: (index into the system's links, source
+    /// bus slot, transformation of the connection, value reference of the input).
+    pub links: Vec<(usize, usize, LinearTransformation, ValueReference)>,
+    /// The run-time models of those links at their initial state (see [`Plan::attach_links`]).
+    pub link_models: Vec<Link>,
 }
 
 /// An algebraic loop in the plan.
@@ -115,9 +139,35 @@ pub(crate) struct Plan {
     /// Loops to solve in each stage (by level).
     pub loops_at_stage: Vec<Vec<usize>>,
     pub columns: Vec<Column>,
+    /// Whether some link has a delay (then the exchange ends with a sampling pass).
+    pub delayed_links: bool,
 }
 
 impl Plan {
+    /// Builds the run-time link models on the grid `t0 + k step`; a delay or period that is
+    /// not a whole number of steps is an error naming the link.
+    pub fn attach_links(
+        &mut self,
+        system: &ResolvedSystem,
+        t0: crate::time::Ticks,
+        step: crate::time::Ticks,
+    ) -> Result<(), crate::system::SystemError> {
+        for comp in &mut self.comps {
+            comp.link_models.clear();
+            for &(li, _, _, _) in &comp.links {
+                let l = &system.links[li];
+                let model =
+                    Link::new(&l.spec, &l.name, t0, step).map_err(|message| crate::system::SystemError::Link {
+                        connection: l.name.replace("->", " -> "),
+                        origin: l.spec.origin.clone(),
+                        message,
+                    })?;
+                comp.link_models.push(model);
+            }
+        }
+        Ok(())
+    }
+
     pub fn new(system: &ResolvedSystem, graph: &DependencyGraph, record: &RecordFilter) -> Plan {
         // One slot per source node, in node order.
         let mut slot_of_node = vec![usize::MAX; graph.nodes.len()];
@@ -133,13 +183,20 @@ impl Plan {
                 slot_comp.push(node.var.component);
             }
         }
-        let node_of = |v: crate::system::VarId| {
-            graph
-                .nodes
-                .iter()
-                .position(|n| n.var == v)
-                .expect("every connection end is a node")
-        };
+        let node_index: HashMap<crate::system::VarId, usize> =
+            graph.nodes.iter().enumerate().map(|(i, n)| (n.var, i)).collect();
+        let node_of = |v: crate::system::VarId| *node_index.get(&v).expect("every connection end is a node");
+        let mut incoming: Vec<Vec<usize>> = vec![Vec::new(); system.components.len()];
+        for (k, conn) in system.connections.iter().enumerate() {
+            incoming[conn.to.component].push(k);
+        }
+        let link_of: HashMap<usize, usize> = system
+            .links
+            .iter()
+            .enumerate()
+            .map(|(li, l)| (l.connection, li))
+            .collect();
+        let delayed_links = system.connections.iter().any(|c| c.delayed);
         let stage_count = graph.max_level() + 2;
         let loops: Vec<LoopPlan> = graph
             .loops
@@ -179,20 +236,42 @@ impl Plan {
                     Some((_, v)) => v.push(it),
                     None => list.push((l, vec![it])),
                 };
-            for conn in system.connections.iter().filter(|k| k.to.component == c) {
+            let mut links = Vec::new();
+            for &k in &incoming[c] {
+                let conn = &system.connections[k];
                 let n_in = node_of(conn.to);
                 let n_out = node_of(conn.from);
-                let it = Item {
+                let mut it = Item {
                     vtype: conn.variable_type,
                     vr: d.variables[conn.to.variable].value_reference,
                     slot: slot_of_node[n_out],
                     src_comp: conn.from.component,
                     transform: conn.transform,
+                    link: LinkUse::None,
                 };
-                all_set_items.push(it);
-                match graph.loop_of(n_in) {
-                    Some(l) => push_loop(&mut loop_set_items, l, it),
-                    None => stage_set_items[graph.level(n_in) + 1].push(it),
+                let mut group = vec![];
+                if let Some(&li) = link_of.get(&k) {
+                    let local = u32::try_from(links.len()).expect("fewer than 2^32 links");
+                    links.push((li, it.slot, conn.transform, it.vr));
+                    it.link = LinkUse::Data(local);
+                    group.push(it);
+                    if let Some(sv) = system.links[li].status {
+                        group.push(Item {
+                            vr: d.variables[sv.variable].value_reference,
+                            link: LinkUse::Status(local),
+                            transform: LinearTransformation::IDENTITY,
+                            ..it
+                        });
+                    }
+                } else {
+                    group.push(it);
+                }
+                for it in group {
+                    all_set_items.push(it);
+                    match graph.loop_of(n_in) {
+                        Some(l) => push_loop(&mut loop_set_items, l, it),
+                        None => stage_set_items[graph.level(n_in) + 1].push(it),
+                    }
                 }
             }
             for (n, node) in graph.nodes.iter().enumerate() {
@@ -205,6 +284,7 @@ impl Plan {
                     slot: slot_of_node[n],
                     src_comp: c,
                     transform: LinearTransformation::IDENTITY,
+                    link: LinkUse::None,
                 };
                 own_slots.push(slot_of_node[n]);
                 all_get_items.push(it);
@@ -223,6 +303,7 @@ impl Plan {
                         slot: columns.len(),
                         src_comp: c,
                         transform: LinearTransformation::IDENTITY,
+                        link: LinkUse::None,
                     });
                     columns.push(Column {
                         name: full,
@@ -261,6 +342,8 @@ impl Plan {
                 own_slots,
                 record,
                 max_batch,
+                links,
+                link_models: Vec::new(),
             });
         }
         Plan {
@@ -272,6 +355,7 @@ impl Plan {
             loops,
             loops_at_stage,
             columns,
+            delayed_links,
         }
     }
 }

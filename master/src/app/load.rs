@@ -235,19 +235,41 @@ fn load_ssp(file: &Path, options: &ImportOptions, mut params: Vec<String>) -> Re
     let mut warnings: Vec<String> = s.warnings.iter().map(|w| w.to_string()).collect();
     let mut step: Option<f64> = None;
     let mut factories = Vec::new();
+    let effective = s.effective_parameters();
+    let mut strings_of: std::collections::HashMap<&str, Strings> = std::collections::HashMap::new();
+    for p in &effective {
+        if let (Some(comp), ssp::Value::String(v)) = (&p.component, &p.value) {
+            strings_of
+                .entry(comp.as_str())
+                .or_default()
+                .push((p.name.clone(), v.clone()));
+        }
+    }
+    // One Fmu (and one factory for the instances without String parameters) per source: a
+    // fleet has thousands of components made of three FMUs.
+    let mut opened: std::collections::HashMap<PathBuf, (Fmu, Option<Arc<dyn SlaveFactory>>)> =
+        std::collections::HashMap::new();
     for c in &s.components {
         let at = |e: String| format!("{ssd}:{}: component '{}': {e}", c.line, c.name);
-        let fmu = Fmu::open(&c.source).map_err(|e| at(e.to_string()))?;
-        let mut strings: Strings = s
-            .parameters_of(&c.name)
-            .filter_map(|p| match &p.value {
-                ssp::Value::String(v) => Some((p.name.clone(), v.clone())),
-                _ => None,
-            })
-            .collect();
-        take_string_params(&c.name, &fmu, &mut params, &mut strings);
-        let factory = factory_for(&fmu, options, &strings).map_err(at)?;
-        if let (_, _, Some(h)) = default_experiment(&fmu) {
+        if !opened.contains_key(&c.source) {
+            let fmu = Fmu::open(&c.source).map_err(|e| at(e.to_string()))?;
+            opened.insert(c.source.clone(), (fmu, None));
+        }
+        let (fmu, plain) = opened.get_mut(&c.source).expect("just inserted");
+        let mut strings: Strings = strings_of.remove(c.name.as_str()).unwrap_or_default();
+        take_string_params(&c.name, fmu, &mut params, &mut strings);
+        let factory = match (strings.is_empty(), plain.as_ref()) {
+            (true, Some(f)) => Arc::clone(f),
+            _ => {
+                let f = factory_for(fmu, options, &strings).map_err(at)?;
+                if strings.is_empty() {
+                    *plain = Some(Arc::clone(&f));
+                }
+                f
+            }
+        };
+        let fmu = &*fmu;
+        if let (_, _, Some(h)) = default_experiment(fmu) {
             step = Some(step.map_or(h, |s: f64| s.min(h)));
         }
         factories.push((c.name.clone(), factory.clone()));
@@ -255,10 +277,26 @@ fn load_ssp(file: &Path, options: &ImportOptions, mut params: Vec<String>) -> Re
             .add_component(c.name.clone(), factory)
             .map_err(|e| format!("{ssd}:{}: {e}", c.line))?;
     }
+    let by_name: std::collections::HashMap<&str, &Arc<dyn SlaveFactory>> =
+        factories.iter().map(|(n, f)| (n.as_str(), f)).collect();
+    let var_index: std::collections::HashMap<*const SlaveDescription, std::collections::HashMap<&str, usize>> =
+        factories
+            .iter()
+            .map(|(_, f)| {
+                let d = f.description();
+                let m = d
+                    .variables
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| (v.name.as_str(), i))
+                    .collect();
+                (std::ptr::from_ref(d), m)
+            })
+            .collect();
     let find = |comp: &str, var: &str| -> Option<(Causality, VariableType, Option<String>)> {
-        let (_, f) = factories.iter().find(|(n, _)| n == comp)?;
+        let f = by_name.get(comp)?;
         let d = f.description();
-        d.find(var).map(|i| {
+        var_index[&std::ptr::from_ref(d)].get(var).copied().map(|i| {
             let v = &d.variables[i];
             (v.causality, v.variable_type, v.unit.clone())
         })
@@ -330,9 +368,22 @@ fn load_ssp(file: &Path, options: &ImportOptions, mut params: Vec<String>) -> Re
                 LinearTransformation::IDENTITY
             }
         };
-        system.connect_endpoints(from, to, tr);
+        let shown = format!("{from} -> {to}");
+        let conn = system.connect_endpoints(from, to, tr);
+        let mut links = k.annotations.iter().filter(|a| a.ty == ssp::link::LINK_TYPE);
+        if let Some(a) = links.next() {
+            conn.link = Some(ssp::link::parse_link(a, &shown).map_err(|e| e.to_string())?);
+        }
+        if let Some(a) = links.next() {
+            return Err(format!(
+                "{}:{}: connection {shown}: more than one {} annotation",
+                a.file.display(),
+                a.line,
+                ssp::link::LINK_TYPE
+            ));
+        }
     }
-    for p in s.effective_parameters() {
+    for p in effective {
         let Some(comp) = &p.component else {
             warnings.push(format!(
                 "{}:{}: parameter '{}' is not bound to a component; ignored",

@@ -245,3 +245,131 @@ where
     }
     root.present().map_err(|x| e(&x))
 }
+
+/// A fleet result (CSV of `tern run`) as two panels: the trajectories `auv<i>.p[1..2]` in the
+/// horizontal plane (east to the right, north up) and the path-parameter disagreement
+/// `max_i,j |ctrl<i>.varpi - ctrl<j>.varpi|` against time. PNG or SVG by the extension.
+pub fn draw_fleet(csv: &Path, out: &Path) -> Result<(), String> {
+    let table = super::input_table::InputTable::read(csv)?;
+    let col = |name: &str| table.names.iter().position(|n| n == name);
+    let mut tracks: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    let mut varpi: Vec<usize> = Vec::new();
+    for i in 1.. {
+        let (Some(n), Some(e)) = (col(&format!("auv{i}.p[1]")), col(&format!("auv{i}.p[2]"))) else {
+            break;
+        };
+        tracks.push((format!("auv{i}"), table.rows.iter().map(|r| (r[e], r[n])).collect()));
+        if let Some(v) = col(&format!("ctrl{i}.varpi")) {
+            varpi.push(v);
+        }
+    }
+    if tracks.is_empty() {
+        return Err(format!(
+            "{}: no auv1.p[1], auv1.p[2] columns (record 'auv*.p[*]')",
+            csv.display()
+        ));
+    }
+    let spread: Vec<(f64, f64)> = table
+        .times
+        .iter()
+        .zip(&table.rows)
+        .map(|(t, r)| {
+            let (lo, hi) = varpi.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
+                (lo.min(r[k]), hi.max(r[k]))
+            });
+            (*t, if varpi.is_empty() { 0.0 } else { hi - lo })
+        })
+        .collect();
+    let text = register_font();
+    let size = (1100, 1000);
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    let r = match ext.as_str() {
+        "svg" => fleet_on(SVGBackend::new(out, size).into_drawing_area(), &tracks, &spread, text),
+        "png" => fleet_on(
+            BitMapBackend::new(out, size).into_drawing_area(),
+            &tracks,
+            &spread,
+            text,
+        ),
+        _ => return Err(format!("{}: plot files must end in .png or .svg", out.display())),
+    };
+    r.map_err(|e| format!("{}: {e}", out.display()))
+}
+
+fn fleet_on<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    tracks: &[(String, Vec<(f64, f64)>)],
+    spread: &[(f64, f64)],
+    text: bool,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |x: &dyn std::fmt::Display| x.to_string();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let (top, bottom) = root.split_vertically(650);
+    let (x0, x1) = range(tracks.iter().flat_map(|t| t.1.iter().map(|p| p.0)));
+    let (y0, y1) = range(tracks.iter().flat_map(|t| t.1.iter().map(|p| p.1)));
+    let panels: [(&DrawingArea<DB, plotters::coord::Shift>, &str); 2] = [(&top, "trajectories"), (&bottom, "spread")];
+    for (area, what) in panels {
+        let mut b = ChartBuilder::on(area);
+        b.margin(10);
+        if text {
+            b.x_label_area_size(34).y_label_area_size(60).caption(
+                if what == "trajectories" {
+                    "fleet trajectories (horizontal plane)"
+                } else {
+                    "path-parameter disagreement max |varpi_i - varpi_j|"
+                },
+                ("sans-serif", 18),
+            );
+        }
+        if what == "trajectories" {
+            let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
+            let mut mesh = chart.configure_mesh();
+            if text {
+                mesh.x_desc("east [m]").y_desc("north [m]");
+            }
+            mesh.draw().map_err(|x| e(&x))?;
+            for (k, (name, pts)) in tracks.iter().enumerate() {
+                let color = Palette99::pick(k).to_rgba();
+                let s = chart
+                    .draw_series(LineSeries::new(
+                        pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()),
+                        color.stroke_width(2),
+                    ))
+                    .map_err(|x| e(&x))?;
+                if text && tracks.len() <= MAX_SERIES {
+                    s.label(name.clone())
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+                }
+            }
+            if text && tracks.len() <= MAX_SERIES {
+                chart
+                    .configure_series_labels()
+                    .background_style(WHITE.mix(0.8))
+                    .border_style(BLACK.mix(0.3))
+                    .label_font(("sans-serif", 13))
+                    .draw()
+                    .map_err(|x| e(&x))?;
+            }
+        } else {
+            let (t0, t1) = range(spread.iter().map(|p| p.0));
+            let (s0, s1) = range(spread.iter().map(|p| p.1));
+            let mut chart = b.build_cartesian_2d(t0..t1, s0.min(0.0)..s1).map_err(|x| e(&x))?;
+            let mut mesh = chart.configure_mesh();
+            if text {
+                mesh.x_desc("time [s]").y_desc("[path units]");
+            }
+            mesh.draw().map_err(|x| e(&x))?;
+            chart
+                .draw_series(LineSeries::new(spread.iter().copied(), BLUE.stroke_width(2)))
+                .map_err(|x| e(&x))?;
+        }
+    }
+    root.present().map_err(|x| e(&x))
+}

@@ -1,6 +1,7 @@
 //! Unpacking `.ssp` archives: once per archive content into the cache, atomically, and never
 //! outside the target folder.
 
+use crate::link::fnv1a;
 use std::fs::{self, File};
 use std::io::{self, Cursor, Read};
 use std::path::{Path, PathBuf};
@@ -189,17 +190,6 @@ fn safe_relative(name: &str) -> Option<PathBuf> {
         }
     }
     (!out.as_os_str().is_empty()).then_some(out)
-}
-
-/// 64-bit FNV-1a over the concatenation of `parts`: a stable content key (not a defence
-/// against crafted collisions, which would only make two archives share a cache folder).
-fn fnv1a(parts: &[&[u8]]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in parts.iter().flat_map(|p| p.iter()) {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
 }
 
 #[cfg(test)]

@@ -47,6 +47,7 @@
 mod archive;
 mod check;
 mod error;
+pub mod link;
 mod ssd;
 mod ssv;
 mod uri;
@@ -142,10 +143,14 @@ impl SspSystem {
     /// of first appearance.
     pub fn effective_parameters(&self) -> Vec<&ParameterValue> {
         let mut out: Vec<&ParameterValue> = Vec::new();
+        let mut index: std::collections::HashMap<(Option<&str>, &str), usize> = std::collections::HashMap::new();
         for p in &self.parameters {
-            match out.iter_mut().find(|q| q.component == p.component && q.name == p.name) {
-                Some(q) => *q = p,
-                None => out.push(p),
+            match index.entry((p.component.as_deref(), p.name.as_str())) {
+                std::collections::hash_map::Entry::Occupied(e) => out[*e.get()] = p,
+                std::collections::hash_map::Entry::Vacant(e) => {
+                    e.insert(out.len());
+                    out.push(p);
+                }
             }
         }
         out
