@@ -1,9 +1,11 @@
 //! One FMU instance as safe Rust: the state machine, value access with its checks,
 //! stepping in integer ticks, FMU state. [`crate::ffi`] only converts pointers.
 
+use std::any::TypeId;
+use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use model_description::{Causality, Initial, Variability};
 
@@ -62,7 +64,7 @@ pub struct Core<M> {
 pub struct Instance<M: Model> {
     name: String,
     guid: String,
-    table: Rc<Table>,
+    table: Arc<Table>,
     core: Core<M>,
     /// The instance's logger.
     pub logger: Logger,
@@ -95,6 +97,26 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// The checked table and GUID of model `M`, built once per process: a fleet instantiates
+/// the same FMU hundreds of times, and describing a model (table checks, XML, hash) costs
+/// far more than an instance. Only successful descriptions are kept.
+fn described<M: Model>() -> Result<(Arc<Table>, String), String> {
+    type Cache = Mutex<HashMap<TypeId, (Arc<Table>, String)>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let cache = CACHE.get_or_init(Cache::default);
+    let key = TypeId::of::<M>();
+    if let Some(hit) = cache.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(hit.clone());
+    }
+    let d = describe::describe::<M>()?;
+    let entry = (Arc::new(d.table), d.guid);
+    cache
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .insert(key, entry.clone());
+    Ok(entry)
+}
+
 impl<M: Model> Instance<M> {
     /// `fmi2Instantiate` after the pointer checks: checks the GUID and builds the instance.
     pub fn new(name: &str, guid: &str, resources: Option<PathBuf>, logger: Logger) -> Result<Self, (Logger, String)> {
@@ -102,9 +124,9 @@ impl<M: Model> Instance<M> {
         if name.is_empty() {
             return Err((logger, "fmi2Instantiate: instanceName is empty".into()));
         }
-        let built = catch_unwind(|| describe::describe::<M>());
+        let built = catch_unwind(described::<M>);
         let (table, expected) = match built {
-            Ok(Ok(d)) => (d.table, d.guid),
+            Ok(Ok(d)) => d,
             Ok(Err(e)) => return Err((logger, format!("fmi2Instantiate: invalid model: {e}"))),
             Err(p) => {
                 return Err((
@@ -151,7 +173,7 @@ impl<M: Model> Instance<M> {
                 dirty: true,
                 initialized: false,
             },
-            table: Rc::new(table),
+            table,
             logger,
             resources,
             terminate_requested: false,

@@ -2,14 +2,21 @@
 //!
 //! The Jacobi workers meet at a barrier a few times per communication step. A plain
 //! `std::sync::Barrier` always goes through a mutex and a condition variable, which costs a
-//! futex wake-up per thread per meeting. This one first spins on a generation counter (cheap when
-//! the others arrive within microseconds, the common case), then yields, then sleeps on a
-//! condition variable, so an idle run does not burn a core.
+//! futex wake-up per thread per meeting. This one first spins on a generation counter for up
+//! to [`SPIN_TIME`] (the others usually arrive within tens of microseconds: the skew of one
+//! block of FMU steps against another), then yields, then sleeps on a condition variable, so
+//! an idle run does not burn a core. Measured on a 100-vehicle fleet (201 FMUs, 5 meetings
+//! per step) on 2 cores: with a 256-iteration spin (a few microseconds) nearly every meeting
+//! ended in a futex sleep and 2 threads were slower than 1; spinning up to 200 us gives the
+//! expected speed-up.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex};
 
-const SPINS: u32 = 256;
+/// How long a waiting thread spins before it yields and then sleeps.
+const SPIN_TIME: std::time::Duration = std::time::Duration::from_micros(200);
+/// Spin iterations between two looks at the clock.
+const SPINS_PER_CHECK: u32 = 64;
 const YIELDS: u32 = 8;
 
 /// A barrier for a fixed number of threads.
@@ -48,11 +55,17 @@ impl SpinBarrier {
             }
             return;
         }
-        for _ in 0..SPINS {
-            if self.generation.load(Ordering::Acquire) != generation {
-                return;
+        let start = std::time::Instant::now();
+        loop {
+            for _ in 0..SPINS_PER_CHECK {
+                if self.generation.load(Ordering::Acquire) != generation {
+                    return;
+                }
+                std::hint::spin_loop();
             }
-            std::hint::spin_loop();
+            if start.elapsed() >= SPIN_TIME {
+                break;
+            }
         }
         for _ in 0..YIELDS {
             if self.generation.load(Ordering::Acquire) != generation {

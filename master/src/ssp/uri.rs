@@ -89,11 +89,14 @@ pub(crate) fn normalize(path: &Path) -> PathBuf {
     for c in path.components() {
         match c {
             Component::CurDir => {}
-            Component::ParentDir => {
-                if !out.pop() {
-                    out.push("..");
+            Component::ParentDir => match out.components().next_back() {
+                Some(Component::Normal(_)) => {
+                    out.pop();
                 }
-            }
+                // `/..` is `/`; a leading `..` (or `../..`) stays
+                Some(Component::RootDir | Component::Prefix(_)) => {}
+                _ => out.push(".."),
+            },
             other => out.push(other.as_os_str()),
         }
     }
@@ -103,6 +106,17 @@ pub(crate) fn normalize(path: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn leading_parent_components_are_kept() {
+        assert_eq!(normalize(Path::new("../../dist/a.fmu")), Path::new("../../dist/a.fmu"));
+        assert_eq!(normalize(Path::new("a/../../b")), Path::new("../b"));
+        assert_eq!(normalize(Path::new("/../a")), Path::new("/a"));
+        assert_eq!(
+            resolve("../../dist/fmu/path.fmu", Path::new(""), None).unwrap(),
+            Path::new("../../dist/fmu/path.fmu")
+        );
+    }
 
     #[test]
     fn relative_escaped_and_file_uris() {
