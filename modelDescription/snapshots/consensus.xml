@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern consensus-based decentralised formation controller (seed 003 sec. 4.2)" guid="{ae2ab0b2-3d49-926e-a033-b587ee0be63d}" description="Per-vehicle controller of the consensus formation of underactuated AUVs (seed 003 sec. 4.2) for the auv3 plant: backstepping path following of eta_id = eta_d(w) + R(psi_d) l with adaptive estimation of the current force b and yaw disturbance w3, and the path-parameter consensus law (sign law for fixed/switching topologies, delayed law) over neighbour inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern consensus-based decentralised formation controller (seed 003 sec. 4.2)" guid="{70a1fa30-2d68-de70-d71b-7c653a2a7e47}" description="Per-vehicle controller of the consensus formation of underactuated AUVs (seed 003 sec. 4.2) for the auv3 plant: backstepping path following of eta_id = eta_d(w) + R(psi_d) l with adaptive estimation of the current force b and yaw disturbance w3, and the path-parameter consensus law (sign law for fixed/switching topologies, delayed law) over neighbour inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="consensus" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -187,6 +187,12 @@
     <ScalarVariable name="r_max" valueReference="32" description="Saturation |r_d| &lt;= r_max of the desired yaw rate (large initial errors)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-9" start="0.6"/>
     </ScalarVariable>
+    <ScalarVariable name="b_max" valueReference="33" description="Projection bound |b_hat| &lt;= b_max of the current-force estimate (robust adaptation: keeps the estimate bounded when the path follower cannot keep up, e.g. under a chattering reference)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-9" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="w3_max" valueReference="34" description="Projection bound |w3_hat| &lt;= w3_max of the yaw-disturbance estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="1e-9" start="2"/>
+    </ScalarVariable>
     <ScalarVariable name="law" valueReference="0" description="Consensus law: 0 sign consensus (fixed/switching topology), 1 delayed law (sign-corrected)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
@@ -340,26 +346,24 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="80" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="81" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies="47 48 49"/>
-      <Unknown index="85" dependencies="47 48 49"/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="82" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="83" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies="49 50 51"/>
+      <Unknown index="87" dependencies="49 50 51"/>
       <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies="47 48"/>
-      <Unknown index="90" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="91" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="92" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="93" dependencies="47 48 49 50 51 52"/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies="49 50"/>
+      <Unknown index="92" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="93" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="94" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="95" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -374,6 +378,8 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,10 @@ equilibrium is e = M delta / k_e and b_hat carries the bias -R delta / k_e, the 
 (m22 - m11) v_r (R^T eta^w)_1 staying away from 0 at low speed. The default delta = 0 relies on m22 &gt; m11 and
 forward motion along the path (gamma2 = (m22 - m11) v_r (R^T eta^w)_1 &gt; 0) and on the regularisation
 |gamma2| &gt;= gamma2_min and |r_d| &lt;= r_max during transients; then e, mu, z2 -&gt; 0 and b_hat -&gt; b, w3_hat -&gt; w3.
+Added to the seed (robust adaptation): after each update b_hat is projected onto the disc |b_hat| &lt;= b_max and
+w3_hat onto |w3_hat| &lt;= w3_max (projection keeps V3 non-increasing when the true b, w3 lie inside). Without it, a
+vehicle far from the leader in a large ring (1000 vehicles, sampled sign law chattering at 10 Hz) wound b_hat up to
+700 N and diverged at t = 165 s; with it the same fleet runs 600 s.
 v_r is the path-parameter rate w_i' low-pass filtered with time constant t_speed (the difference w_i' - v_r is the
 seed's perturbation xi~ of the cascade: the path follower is ISS with respect to it). Derived choices: r_d' comes from a dirty derivative
 (time constant t_filter) instead of the lengthy analytic expression; |gamma2| is bounded below by gamma2_min.</p>

@@ -180,6 +180,14 @@ pub fn adaptation(p: &Plant, g: &Gains, psi: f64, mu: &Vector2<f64>, z2: f64) ->
     (rot(psi) * mmu / g.lambda, z2 / g.sigma)
 }
 
+/// Projection of an estimate onto the disc `|b| <= b_max` (after the update step): the
+/// discrete form of the projection operator of robust adaptive control, which leaves the
+/// seed's update law untouched inside the disc and keeps the estimate bounded outside it.
+pub fn project_disc(b: Vector2<f64>, b_max: f64) -> Vector2<f64> {
+    let n = b.norm();
+    if n > b_max { b * (b_max / n) } else { b }
+}
+
 /// `sgn(s)`, or the boundary layer `sat(s / eps)` when `eps > 0`.
 pub fn sign(s: f64, eps: f64) -> f64 {
     if eps > 0.0 {

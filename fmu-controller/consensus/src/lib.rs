@@ -45,6 +45,8 @@ struct Config {
     sign_eps: f64,
     t_filter: f64,
     t_speed: f64,
+    /// Projection bounds `(b_max, w3_max)` of the adaptive estimates.
+    bounds: (f64, f64),
 }
 
 impl Config {
@@ -74,6 +76,7 @@ impl Config {
             gamma2_min: s.positive(GAMMA2_MIN, "gamma2_min")?,
             r_max: s.positive(R_MAX, "r_max")?,
         };
+        let bounds = (s.positive(B_MAX, "b_max")?, s.positive(W3_MAX, "w3_max")?);
         let mut a = [0.0; K];
         for (k, ak) in a.iter_mut().enumerate() {
             *ak = s.non_negative(A + k as u32, &format!("a[{}]", k + 1))?;
@@ -107,6 +110,7 @@ impl Config {
             sign_eps: s.non_negative(SIGN_EPS, "sign_eps")?,
             t_filter: s.positive(T_FILTER, "t_filter")?,
             t_speed: s.positive(T_SPEED, "t_speed")?,
+            bounds,
         })
     }
 
@@ -267,8 +271,8 @@ impl Model for Consensus {
             rate,
             v_r: x.v_r + (x.rate - x.v_r) * (1.0 - (-dt / cfg.t_speed).exp()),
             s: cs,
-            b_hat: x.b_hat + b_dot * dt,
-            w3_hat: x.w3_hat + w3_dot * dt,
+            b_hat: law::project_disc(x.b_hat + b_dot * dt, cfg.bounds.0),
+            w3_hat: (x.w3_hat + w3_dot * dt).clamp(-cfg.bounds.1, cfg.bounds.1),
             zeta: x.zeta + (ev.trk.r_d - x.zeta) * (1.0 - (-dt / cfg.t_filter).exp()),
         };
         let finite = [y.varpi, y.rate, y.b_hat.x, y.b_hat.y, y.w3_hat, y.zeta]

@@ -227,6 +227,32 @@ fn sign_and_boundary_layer() {
 }
 
 #[test]
+fn estimates_are_projected_onto_their_bounds() {
+    // inside the disc the update is the seed's, outside it is scaled back to the boundary
+    let b = nalgebra::Vector2::new(0.3, -0.4);
+    assert_eq!(law::project_disc(b, 1.0), b);
+    let p = law::project_disc(nalgebra::Vector2::new(30.0, -40.0), 5.0);
+    assert!((p.norm() - 5.0).abs() < 1e-12 && (p.x / p.y + 0.75).abs() < 1e-12);
+    // a controller whose path point runs away (huge path error) keeps |b_hat| <= b_max
+    let mut c = Local::<Consensus>::new(|s| {
+        s.real[vr::B_MAX as usize] = 0.5;
+        s.real[vr::X as usize] = -500.0;
+    })
+    .unwrap();
+    for _ in 0..2000 {
+        c.step(0.1).unwrap();
+        let bh = nalgebra::Vector2::new(c.real(vr::B_HAT), c.real(vr::B_HAT + 1));
+        assert!(bh.norm() <= 0.5 + 1e-12, "|b_hat| = {}", bh.norm());
+    }
+    let bh = nalgebra::Vector2::new(c.real(vr::B_HAT), c.real(vr::B_HAT + 1));
+    assert!(
+        bh.norm() > 0.49,
+        "the bound is reached in this run: |b_hat| = {}",
+        bh.norm()
+    );
+}
+
+#[test]
 fn delayed_law_has_the_corrected_sign() {
     // One neighbour, the leader: w_i' = w_0' - gamma (w_i - w_0), so the error decays at rate
     // gamma and the follower moves WITH the leader (the printed sign would give w_i' = -w_0').

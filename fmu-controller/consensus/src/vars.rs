@@ -34,6 +34,8 @@ pub mod vr {
     pub const GAMMA2_MIN: u32 = 30;
     pub const T_SPEED: u32 = 31;
     pub const R_MAX: u32 = 32;
+    pub const B_MAX: u32 = 33;
+    pub const W3_MAX: u32 = 34;
     pub const PATH_ORIGIN: u32 = 40;
     pub const PATH_DIRECTION: u32 = 43;
     pub const PATH_RADIUS: u32 = 46;
@@ -269,6 +271,27 @@ pub fn table() -> Vec<Variable> {
             0.6,
         )
         .unit("rad/s")
+        .min(1e-9),
+    );
+    t.push(
+        Variable::parameter(
+            B_MAX,
+            "b_max",
+            "Projection bound |b_hat| <= b_max of the current-force estimate (robust adaptation: keeps the \
+             estimate bounded when the path follower cannot keep up, e.g. under a chattering reference)",
+            5.0,
+        )
+        .unit("N")
+        .min(1e-9),
+    );
+    t.push(
+        Variable::parameter(
+            W3_MAX,
+            "w3_max",
+            "Projection bound |w3_hat| <= w3_max of the yaw-disturbance estimate",
+            2.0,
+        )
+        .unit("N.m")
         .min(1e-9),
     );
     t.push(
