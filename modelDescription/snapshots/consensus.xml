@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern consensus-based decentralised formation controller (seed 003 sec. 4.2)" guid="{70a1fa30-2d68-de70-d71b-7c653a2a7e47}" description="Per-vehicle controller of the consensus formation of underactuated AUVs (seed 003 sec. 4.2) for the auv3 plant: backstepping path following of eta_id = eta_d(w) + R(psi_d) l with adaptive estimation of the current force b and yaw disturbance w3, and the path-parameter consensus law (sign law for fixed/switching topologies, delayed law) over neighbour inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern consensus-based decentralised formation controller (seed 003 sec. 4.2)" guid="{f3029b9a-b24d-cab0-25c1-7e562990cd4f}" description="Per-vehicle controller of the consensus formation of underactuated AUVs (seed 003 sec. 4.2) for the auv3 plant: backstepping path following of eta_id = eta_d(w) + R(psi_d) l with adaptive estimation of the current force b and yaw disturbance w3, and the path-parameter consensus law (sign law for fixed/switching topologies, delayed law) over neighbour inputs." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="consensus" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -52,22 +52,22 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="120" stepSize="0.1"/>
   <ModelVariables>
-    <ScalarVariable name="m11" valueReference="0" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m11" valueReference="0" description="Inertia in surge including added mass of the controller's model (seed 003 sec. 4.2) (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-9" start="1.412"/>
     </ScalarVariable>
-    <ScalarVariable name="m22" valueReference="1" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m22" valueReference="1" description="Inertia in sway including added mass of the controller's model (seed 003 sec. 4.2) (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-9" start="1.982"/>
     </ScalarVariable>
-    <ScalarVariable name="m33" valueReference="2" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m33" valueReference="2" description="Inertia in yaw including added mass of the controller's model (seed 003 sec. 4.2) (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-9" start="0.354"/>
     </ScalarVariable>
-    <ScalarVariable name="d11" valueReference="3" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d11" valueReference="3" description="Linear damping in surge of the controller's model (seed 003 sec. 4.2), &gt;= 0 (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="3.436"/>
     </ScalarVariable>
-    <ScalarVariable name="d22" valueReference="4" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d22" valueReference="4" description="Linear damping in sway of the controller's model (seed 003 sec. 4.2), &gt;= 0 (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="12.99"/>
     </ScalarVariable>
-    <ScalarVariable name="d33" valueReference="5" description="Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d33" valueReference="5" description="Linear damping in yaw of the controller's model (seed 003 sec. 4.2), &gt;= 0 (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="0.864"/>
     </ScalarVariable>
     <ScalarVariable name="path_shape" valueReference="1" description="Path shape: 0 line (path_origin, path_direction), 1 horizontal circle (path_origin = centre, path_radius, path_phase0, path_clockwise), 2 helix (also path_climb), 3 natural cubic spline through path_waypoints (path parameter w in [0, n-1]); NED world frame" causality="parameter" variability="fixed" initial="exact">
@@ -196,22 +196,22 @@
     <ScalarVariable name="law" valueReference="0" description="Consensus law: 0 sign consensus (fixed/switching topology), 1 delayed law (sign-corrected)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Own position north (auv3 output)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Own position north (world x) (auv3 output p[1])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Own position east" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Own position east (world y) (auv3 output p[2])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="euler[3]" valueReference="102" description="Own heading psi (from north towards east)" causality="input" variability="continuous">
+    <ScalarVariable name="euler[3]" valueReference="102" description="Own heading psi (from north towards east) (auv3 output euler[3])" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[1]" valueReference="103" description="Own surge speed u" causality="input" variability="continuous">
+    <ScalarVariable name="nu[1]" valueReference="103" description="Own surge speed u, body frame (auv3 output nu[1])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[2]" valueReference="104" description="Own sway speed v" causality="input" variability="continuous">
+    <ScalarVariable name="nu[2]" valueReference="104" description="Own sway speed v, body frame (auv3 output nu[2])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[6]" valueReference="105" description="Own yaw rate r" causality="input" variability="continuous">
+    <ScalarVariable name="nu[6]" valueReference="105" description="Own yaw rate r (auv3 output nu[6])" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="nbr_varpi[1]" valueReference="110" description="Path parameter w_j of the neighbour in slot 1" causality="input" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern leader-follower formation controller (seed 003 sec. 4.1)" guid="{cfa18060-2079-2ba2-9d79-e286ebf7d20d}" description="Leader-follower formation of underactuated AUVs (seed 003 sec. 4.1) for the auv3 plant: reference eta_r = eta_m + R(psi_m) l, line-of-sight kinematic control (rho -&gt; delta, alpha -&gt; 0) and the adaptive dynamic control with RBF neural-network compensation of the unknown model and bounded disturbances." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern leader-follower formation controller (seed 003 sec. 4.1)" guid="{5979f276-4fcd-0b13-7b89-aadebc018ace}" description="Leader-follower formation of underactuated AUVs (seed 003 sec. 4.1) for the auv3 plant: reference eta_r = eta_m + R(psi_m) l, line-of-sight kinematic control (rho -&gt; delta, alpha -&gt; 0) and the adaptive dynamic control with RBF neural-network compensation of the unknown model and bounded disturbances." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="leader_follower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -115,22 +115,22 @@
     <ScalarVariable name="nn_range[5]" valueReference="16" description="Half-range of NN input Z_5 = alpha_r' [rad/s2] (normalisation)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-9" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Follower position north (auv3 output)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Follower position north (world x) (auv3 output p[1])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Follower position east" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Follower position east (world y) (auv3 output p[2])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="euler[3]" valueReference="102" description="Follower heading psi (from north towards east)" causality="input" variability="continuous">
+    <ScalarVariable name="euler[3]" valueReference="102" description="Follower heading psi (from north towards east) (auv3 output euler[3])" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[1]" valueReference="103" description="Follower surge speed u" causality="input" variability="continuous">
+    <ScalarVariable name="nu[1]" valueReference="103" description="Follower surge speed u, body frame (auv3 output nu[1])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[2]" valueReference="104" description="Follower sway speed v" causality="input" variability="continuous">
+    <ScalarVariable name="nu[2]" valueReference="104" description="Follower sway speed v, body frame (auv3 output nu[2])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[6]" valueReference="105" description="Follower yaw rate r" causality="input" variability="continuous">
+    <ScalarVariable name="nu[6]" valueReference="105" description="Follower yaw rate r (auv3 output nu[6])" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="leader_p[1]" valueReference="106" description="Leader position north (its auv3 p[1])" causality="input" variability="continuous">

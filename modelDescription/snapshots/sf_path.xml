@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tern 2-D Serret-Frenet path-following controller (seed 003 sec. 3.2)" guid="{6b0ce9bf-7a7d-6af6-5fe9-7e2207f28a39}" description="Backstepping path following for the underactuated 3-DOF vehicle (surge force X and yaw moment N, no sway force) in a Serret-Frenet frame (seed 003 sec. 3.2): path speed U_p = U_d + k_tau tau_e, line-of-sight-like heading Psi_d = -atan(k_n n_e), surge and heading laws with analytic derivatives. No ocean-current compensation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tern 2-D Serret-Frenet path-following controller (seed 003 sec. 3.2)" guid="{107ab469-9e22-d98f-a1db-edb558e71c3e}" description="Backstepping path following for the underactuated 3-DOF vehicle (surge force X and yaw moment N, no sway force) in a Serret-Frenet frame (seed 003 sec. 3.2): path speed U_p = U_d + k_tau tau_e, line-of-sight-like heading Psi_d = -atan(k_n n_e), surge and heading laws with analytic derivatives. No ocean-current compensation." author="Tern" version="0.1.0" license="MIT OR Apache-2.0" generationTool="Tern fmu-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sf_path" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/m">
@@ -91,22 +91,22 @@
     <ScalarVariable name="d33" valueReference="11" description="Linear damping in yaw of the law's model, &gt;= 0 (default: formation-paper set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="0.864"/>
     </ScalarVariable>
-    <ScalarVariable name="p[1]" valueReference="100" description="Vehicle position north (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="p[1]" valueReference="100" description="Vehicle position north (world x) (auv3 output p[1])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p[2]" valueReference="101" description="Vehicle position east (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="p[2]" valueReference="101" description="Vehicle position east (world y) (auv3 output p[2])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="euler[3]" valueReference="102" description="Vehicle heading psi from north towards east (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="euler[3]" valueReference="102" description="Vehicle heading psi (from north towards east) (auv3 output euler[3])" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[1]" valueReference="103" description="Surge speed u, body frame (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="nu[1]" valueReference="103" description="Vehicle surge speed u, body frame (auv3 output nu[1])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[2]" valueReference="104" description="Sway speed v, body frame (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="nu[2]" valueReference="104" description="Vehicle sway speed v, body frame (auv3 output nu[2])" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="nu[6]" valueReference="105" description="Yaw rate r (plant output)" causality="input" variability="continuous">
+    <ScalarVariable name="nu[6]" valueReference="105" description="Vehicle yaw rate r (auv3 output nu[6])" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_d[1]" valueReference="106" description="Path point north (path FMU output)" causality="input" variability="continuous">

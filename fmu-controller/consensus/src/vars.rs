@@ -1,4 +1,4 @@
-//! The variable table of the `consensus` FMU (interface of /tmp/briefs/consensus_api.md).
+//! The variable table of the `consensus` FMU.
 //! Value references are pinned here. Own-plant inputs carry the names of the `auv3` outputs,
 //! `tau[1]`, `tau[6]` the names of its inputs.
 
@@ -7,9 +7,6 @@ use guidance_path::params::PathVrs;
 
 /// Number of neighbour slots.
 pub const K: usize = 8;
-
-/// auv3 defaults (formation-paper set).
-use marine::reduced::{FORMATION_D, FORMATION_M};
 
 /// Value references (per base type).
 pub mod vr {
@@ -90,27 +87,16 @@ pub const PATH: PathVrs = PathVrs {
 };
 
 /// Inputs every control output depends on directly (the own plant's measurements).
-pub const OWN: [&str; 6] = ["p[1]", "p[2]", "euler[3]", "nu[1]", "nu[2]", "nu[6]"];
+pub const OWN: [&str; 6] = auv3::STATE_OUTPUTS;
 
 /// The table.
 pub fn table() -> Vec<Variable> {
     use vr::*;
     let mut t = Vec::new();
-    let names = ["m11", "m22", "m33", "d11", "d22", "d33"];
-    let units = ["kg", "kg", "kg.m2", "N.s/m", "N.s/m", "N.m.s/rad"];
-    for k in 0..6 {
-        let start = if k < 3 { FORMATION_M[k] } else { FORMATION_D[k - 3] };
-        t.push(
-            Variable::parameter(
-                M11 + k as u32,
-                names[k],
-                "Controller's model of the plant (diagonal M, D of seed 003 sec. 4.2; default: auv3 formation set)",
-                start,
-            )
-            .unit(units[k])
-            .min(if k < 3 { 1e-9 } else { 0.0 }),
-        );
-    }
+    t.extend(auv3::diagonal_parameters(
+        [M11, M11 + 1, M11 + 2, D11, D11 + 1, D11 + 2],
+        " of the controller's model (seed 003 sec. 4.2)",
+    ));
     t.extend(PATH.variables());
     let l_what = ["along the path tangent", "to the right of the tangent (NED)"];
     t.extend(vector(L, "l", 2, |vr, n, i| {
@@ -304,16 +290,7 @@ pub fn table() -> Vec<Variable> {
         .min(0.0)
         .max(1.0),
     );
-    for (vr, n, what, unit) in [
-        (X, "p[1]", "Own position north (auv3 output)", "m"),
-        (Y, "p[2]", "Own position east", "m"),
-        (PSI, "euler[3]", "Own heading psi (from north towards east)", "rad"),
-        (U, "nu[1]", "Own surge speed u", "m/s"),
-        (V, "nu[2]", "Own sway speed v", "m/s"),
-        (R, "nu[6]", "Own yaw rate r", "rad/s"),
-    ] {
-        t.push(Variable::input(vr, n, what, 0.0).unit(unit));
-    }
+    t.extend(auv3::state_inputs([X, Y, PSI, U, V, R], "Own"));
     t.extend(vector(NBR_VARPI, "nbr_varpi", K as u32, |vr, n, i| {
         Variable::input(
             vr,

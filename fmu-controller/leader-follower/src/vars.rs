@@ -200,13 +200,8 @@ pub fn table() -> Vec<Variable> {
         )
         .min(1e-9)
     }));
+    t.extend(auv3::state_inputs([X, Y, PSI, U, V, R], "Follower"));
     for (vr, n, what, unit) in [
-        (X, "p[1]", "Follower position north (auv3 output)", "m"),
-        (Y, "p[2]", "Follower position east", "m"),
-        (PSI, "euler[3]", "Follower heading psi (from north towards east)", "rad"),
-        (U, "nu[1]", "Follower surge speed u", "m/s"),
-        (V, "nu[2]", "Follower sway speed v", "m/s"),
-        (R, "nu[6]", "Follower yaw rate r", "rad/s"),
         (LEADER_X, "leader_p[1]", "Leader position north (its auv3 p[1])", "m"),
         (LEADER_Y, "leader_p[2]", "Leader position east (its auv3 p[2])", "m"),
         (

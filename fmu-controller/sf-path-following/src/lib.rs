@@ -144,18 +144,8 @@ impl Model for SfPath {
             [M11, M22, M33, D11, D22, D33],
             " of the law's model",
         ));
+        t.extend(auv3::state_inputs([X, Y, PSI, U, V, R], "Vehicle"));
         for (v, n, what, unit) in [
-            (X, "p[1]", "Vehicle position north (plant output)", "m"),
-            (Y, "p[2]", "Vehicle position east (plant output)", "m"),
-            (
-                PSI,
-                "euler[3]",
-                "Vehicle heading psi from north towards east (plant output)",
-                "rad",
-            ),
-            (U, "nu[1]", "Surge speed u, body frame (plant output)", "m/s"),
-            (V, "nu[2]", "Sway speed v, body frame (plant output)", "m/s"),
-            (R, "nu[6]", "Yaw rate r (plant output)", "rad/s"),
             (XD, "p_d[1]", "Path point north (path FMU output)", "m"),
             (YD, "p_d[2]", "Path point east (path FMU output)", "m"),
             (PSI_P, "psi_p", "Path tangent azimuth (path FMU output)", "rad"),

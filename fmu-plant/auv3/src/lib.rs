@@ -24,7 +24,7 @@ use marine::nalgebra::Vector3;
 use marine::reduced::{SHIP3_STATES, Ship3};
 use marine::rk4;
 
-pub use vars::{diagonal_parameters, vr};
+pub use vars::{STATE_OUTPUTS, diagonal_parameters, state_inputs, vr};
 
 type X = [f64; SHIP3_STATES];
 

@@ -52,6 +52,31 @@ pub mod vr {
     pub const DATA_SET: u32 = 0;
 }
 
+/// The names of the plant's state outputs that horizontal-plane controllers read:
+/// position north/east, heading, surge, sway, yaw rate.
+pub const STATE_OUTPUTS: [&str; 6] = ["p[1]", "p[2]", "euler[3]", "nu[1]", "nu[2]", "nu[6]"];
+
+/// The plant's state outputs ([`STATE_OUTPUTS`]) as the inputs of a controller, at the value
+/// references `vrs` (in that order); `whose` starts the descriptions (e.g. "Vehicle",
+/// "Follower"). Every controller of this plant declares the same block.
+pub fn state_inputs(vrs: [u32; 6], whose: &str) -> Vec<Variable> {
+    let what = [
+        ("position north (world x)", "m"),
+        ("position east (world y)", "m"),
+        ("heading psi (from north towards east)", "rad"),
+        ("surge speed u, body frame", "m/s"),
+        ("sway speed v, body frame", "m/s"),
+        ("yaw rate r", "rad/s"),
+    ];
+    vrs.iter()
+        .zip(STATE_OUTPUTS)
+        .zip(what)
+        .map(|((&vr, name), (w, unit))| {
+            Variable::input(vr, name, &format!("{whose} {w} (auv3 output {name})"), 0.0).unit(unit)
+        })
+        .collect()
+}
+
 /// The diagonal model data m11, m22, m33, d11, d22, d33 as parameters at the value references
 /// `vrs` (in that order) with the formation-paper defaults; `context` ends the descriptions'
 /// first clause (e.g. ", data_set 0"). Controllers that invert this model declare the same block.
