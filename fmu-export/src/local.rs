@@ -156,11 +156,65 @@ impl<M: Model> Local<M> {
         }
     }
 
+    /// The lenient half of [`Local::check_feedthrough`], for models whose outputs declare
+    /// whole input vectors (`e_x[2]` declares every `p[i]`): panics when an output changes
+    /// with an input it does not declare, and returns, per Real output after fresh outputs
+    /// at the current point, how many inputs move it, its value and whether it declares
+    /// any input, for the caller's own assertions.
+    pub fn feedthrough_reactions(&mut self) -> Vec<Reaction> {
+        self.model.outputs(&mut self.store, self.time);
+        let base = &self.store.real;
+        let vars = self.table.variables();
+        let real = |v: &&crate::Variable, c: Causality| v.causality == c && v.start.kind() == Kind::Real;
+        let outputs: Vec<_> = vars.iter().filter(|v| real(v, Causality::Output)).collect();
+        let mut reactions: Vec<Reaction> = outputs
+            .iter()
+            .map(|o| Reaction {
+                name: o.name.clone(),
+                inputs_moving_it: 0,
+                value: base[o.vr as usize],
+                declares_any: !o.depends_on.is_empty(),
+            })
+            .collect();
+        for input in vars.iter().filter(|v| real(v, Causality::Input)) {
+            let mut s = self.store.clone();
+            s.real[input.vr as usize] += 1e-4;
+            self.model.clone().outputs(&mut s, self.time);
+            for (out, r) in outputs.iter().zip(reactions.iter_mut()) {
+                let (was, now) = (base[out.vr as usize], s.real[out.vr as usize]);
+                if (now - was).abs() > 1e-13 * was.abs().max(1.0) {
+                    r.inputs_moving_it += 1;
+                    assert!(
+                        out.depends_on.contains(&input.name),
+                        "{}: output {} changes with input {} but does not declare it",
+                        M::info().identifier,
+                        out.name,
+                        input.name
+                    );
+                }
+            }
+        }
+        reactions
+    }
+
     /// Copies Real values between models: `to.real[dst + i] = self.real[src + i]` for `n`.
     pub fn copy_to<N: Model>(&self, src: u32, to: &mut Local<N>, dst: u32, n: u32) {
         let (s, d) = (src as usize, dst as usize);
         to.store.real[d..d + n as usize].copy_from_slice(&self.store.real[s..s + n as usize]);
     }
+}
+
+/// How one output reacts to the inputs (see [`Local::feedthrough_reactions`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reaction {
+    /// The output's name.
+    pub name: String,
+    /// How many inputs change it when nudged.
+    pub inputs_moving_it: usize,
+    /// Its value at the operating point.
+    pub value: f64,
+    /// Whether it declares any direct dependency.
+    pub declares_any: bool,
 }
 
 /// Connections by name: every Real output of one model that is a Real input of another

@@ -2,8 +2,8 @@
 //! `multirotor` plant and the `reference` trajectory (in process, via their `Model` impls).
 
 use super::*;
+use fmu_export::Logger;
 use fmu_export::local::{ClosedLoop, Local};
-use fmu_export::{Logger, model_description::Causality};
 use law::{Params, Reference, State, control};
 use plant_physics::FramePreset;
 use plant_physics::so3;
@@ -423,39 +423,13 @@ fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
     let mut c = Local::<ExponentialFt>::new(set_generic_inputs).unwrap();
-    c.model.outputs(&mut c.store, 0.0);
-    let base = c.store.real.clone();
-    let vars = c.table.variables().to_vec();
-    let outputs: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output).collect();
-    let mut used = vec![0usize; outputs.len()];
-    for input in vars.iter().filter(|v| v.causality == Causality::Input) {
-        let mut s = c.store.clone();
-        s.real[input.vr as usize] += 1e-4;
-        c.model.outputs(&mut s, 0.0);
-        for (o, out) in outputs.iter().enumerate() {
-            let delta = (s.real[out.vr as usize] - base[out.vr as usize]).abs();
-            if delta > 1e-13 * base[out.vr as usize].abs().max(1.0) {
-                used[o] += 1;
-                assert!(
-                    out.depends_on.contains(&input.name),
-                    "output {} changes with input {} but does not declare it",
-                    out.name,
-                    input.name
-                );
-            }
-        }
-    }
-    for (o, out) in outputs.iter().enumerate() {
-        let cut = out.name.starts_with("w_cmd") && base[out.vr as usize] == 0.0;
-        if ["f", "Omega_d[3]", "Omega_d_dot[3]"].contains(&out.name.as_str()) {
+    for r in c.feedthrough_reactions() {
+        let cut = r.name.starts_with("w_cmd") && r.value == 0.0;
+        if ["f", "Omega_d[3]", "Omega_d_dot[3]"].contains(&r.name.as_str()) {
             // f is a state; the third components of Omega^d and its derivative are 0
-            assert!(used[o] == 0 && out.depends_on.is_empty(), "{}", out.name);
+            assert!(r.inputs_moving_it == 0 && !r.declares_any, "{}", r.name);
         } else {
-            assert!(
-                (used[o] > 0 || cut) && !out.depends_on.is_empty(),
-                "output {}",
-                out.name
-            );
+            assert!((r.inputs_moving_it > 0 || cut) && r.declares_any, "output {}", r.name);
         }
     }
 }

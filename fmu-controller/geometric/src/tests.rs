@@ -374,11 +374,8 @@ fn thrust_clip_applies_only_when_asked() {
 // ---------------------------------------------------------------------------------------
 // the model interface
 
-use fmu_export::model_description;
-
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
-    use model_description::Causality;
     let mut c = Local::<Geometric>::new(|_| {}).unwrap();
     // a generic operating point: off the helix, tilted, rotating
     let d = trajectory::lee_helix(0.4);
@@ -394,39 +391,18 @@ fn declared_feedthrough_covers_every_dependency() {
     c.store.set_vec3(vr::V, [0.3, -0.1, 0.2]);
     c.store.set_mat3(vr::R, rows(&so3::exp(&Vector3::new(0.2, -0.3, 0.9))));
     c.store.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
-    c.model.outputs(&mut c.store, 0.0);
-    let base = c.store.real.clone();
-    let vars = c.table.variables().to_vec();
-    let outputs: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output).collect();
-    let mut used = vec![0usize; outputs.len()];
-    for input in vars.iter().filter(|v| v.causality == Causality::Input) {
-        let mut s = c.store.clone();
-        s.real[input.vr as usize] += 1e-4;
-        c.model.outputs(&mut s, 0.0);
-        for (o, out) in outputs.iter().enumerate() {
-            let delta = (s.real[out.vr as usize] - base[out.vr as usize]).abs();
-            if delta > 1e-13 * base[out.vr as usize].abs().max(1.0) {
-                used[o] += 1;
-                assert!(
-                    out.depends_on.contains(&input.name),
-                    "output {} changes with input {} but does not declare it",
-                    out.name,
-                    input.name
-                );
-            }
-        }
-    }
-    for (o, out) in outputs.iter().enumerate() {
+    let reactions = c.feedthrough_reactions();
+    for r in &reactions {
         // a rotor whose thrust is cut to 0 (negative demand, or beyond the frame's rotors)
         // does not move; every other output must react to some input
-        let cut = out.name.starts_with("w_cmd") && base[out.vr as usize] == 0.0;
+        let cut = r.name.starts_with("w_cmd") && r.value == 0.0;
         assert!(
-            (used[o] > 0 || cut) && !out.depends_on.is_empty(),
+            (r.inputs_moving_it > 0 || cut) && r.declares_any,
             "output {} is feedthrough",
-            out.name
+            r.name
         );
     }
-    assert!(used.iter().filter(|&&u| u > 0).count() >= outputs.len() - 6);
+    assert!(reactions.iter().filter(|r| r.inputs_moving_it > 0).count() >= reactions.len() - 6);
 }
 
 #[test]
