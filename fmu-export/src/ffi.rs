@@ -12,28 +12,12 @@ use crate::instance::{Core, Fault, Instance};
 use crate::log::{Logger, Status};
 use crate::{Model, resources};
 
-/// `fmi2CallbackLogger`: C-variadic; we always pass `"%s"` and the message.
-pub type LoggerFn = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy)]
-pub struct CallbackFunctions {
-    /// `logger`
-    pub logger: Option<LoggerFn>,
-    /// `allocateMemory` (unused: canNotUseMemoryManagementFunctions)
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    /// `freeMemory` (unused)
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    /// `stepFinished` (unused: no asynchronous stepping)
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    /// `componentEnvironment`, passed back to the logger.
-    pub component_environment: *mut c_void,
-}
+/// The C types of FMI 2.0, for the signature checks of [`crate::export_fmu!`].
+pub use fmi2_sys as sys;
+pub use fmi2_sys::{CallbackFunctions, LoggerFn};
 
 const MAGIC: u64 = 0x5445_524e_464d_5532; // "TERNFMU2"
-/// `fmi2CoSimulation`
-const FMI2_COSIMULATION: c_int = 1;
+const FMI2_COSIMULATION: c_int = fmi2_sys::CO_SIMULATION;
 
 #[repr(C)]
 struct Handle<M: Model> {
@@ -953,6 +937,45 @@ macro_rules! export_fmu {
             ) -> c_int {
                 unsafe { f::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME) }
             }
+
+            // Every Co-Simulation symbol has the signature of fmi2FunctionTypes.h, as declared
+            // once in fmi2-sys for this layer and the importer: a mismatch does not compile.
+            const _: () = {
+                use $crate::ffi::sys as t;
+                let _: t::GetTextFn = fmi2GetTypesPlatform;
+                let _: t::GetTextFn = fmi2GetVersion;
+                let _: t::SetDebugLoggingFn = fmi2SetDebugLogging;
+                let _: t::InstantiateFn = fmi2Instantiate;
+                let _: t::FreeInstanceFn = fmi2FreeInstance;
+                let _: t::SetupExperimentFn = fmi2SetupExperiment;
+                let _: t::ComponentFn = fmi2EnterInitializationMode;
+                let _: t::ComponentFn = fmi2ExitInitializationMode;
+                let _: t::ComponentFn = fmi2Terminate;
+                let _: t::ComponentFn = fmi2Reset;
+                let _: t::GetRealFn = fmi2GetReal;
+                let _: t::GetIntegerFn = fmi2GetInteger;
+                let _: t::GetIntegerFn = fmi2GetBoolean;
+                let _: t::GetStringFn = fmi2GetString;
+                let _: t::SetRealFn = fmi2SetReal;
+                let _: t::SetIntegerFn = fmi2SetInteger;
+                let _: t::SetIntegerFn = fmi2SetBoolean;
+                let _: t::SetStringFn = fmi2SetString;
+                let _: t::GetFmuStateFn = fmi2GetFMUstate;
+                let _: t::SetFmuStateFn = fmi2SetFMUstate;
+                let _: t::GetFmuStateFn = fmi2FreeFMUstate;
+                let _: t::SerializedFmuStateSizeFn = fmi2SerializedFMUstateSize;
+                let _: t::SerializeFmuStateFn = fmi2SerializeFMUstate;
+                let _: t::DeSerializeFmuStateFn = fmi2DeSerializeFMUstate;
+                let _: t::SetRealInputDerivativesFn = fmi2SetRealInputDerivatives;
+                let _: t::GetRealOutputDerivativesFn = fmi2GetRealOutputDerivatives;
+                let _: t::DoStepFn = fmi2DoStep;
+                let _: t::ComponentFn = fmi2CancelStep;
+                let _: t::GetStatusFn = fmi2GetStatus;
+                let _: t::GetRealStatusFn = fmi2GetRealStatus;
+                let _: t::GetIntegerStatusFn = fmi2GetIntegerStatus;
+                let _: t::GetIntegerStatusFn = fmi2GetBooleanStatus;
+                let _: t::GetStringStatusFn = fmi2GetStringStatus;
+            };
         }
     };
 }

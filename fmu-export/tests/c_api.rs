@@ -4,7 +4,7 @@
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr::{null, null_mut};
 
-use fmi2_logger::{Collector, LOGGER};
+use fmi2_sys::logger::{Collector, LOGGER};
 use fmu_export::ffi::CallbackFunctions;
 use fmu_export::state::StateError;
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable};

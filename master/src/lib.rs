@@ -35,12 +35,13 @@
 #![warn(missing_docs)]
 
 pub mod algorithm;
-pub mod app;
 pub mod columns;
 pub mod graph;
 #[allow(unsafe_code)]
 pub mod import;
+pub mod input_table;
 pub mod link;
+pub mod load;
 pub mod mat4;
 pub mod mock;
 pub mod observer;

@@ -5,6 +5,7 @@
 //! library itself forbids `unsafe`). It holds a single test so that no other test allocates
 //! concurrently.
 
+#[path = "suite/common.rs"]
 mod common;
 
 use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};

@@ -19,10 +19,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList};
 
 use tern_master::algorithm::{RunError, Simulation};
-use tern_master::app::input_table::InputTable;
-use tern_master::app::load::{self as loader, Loaded};
 use tern_master::columns::ColumnBuffer;
 use tern_master::import::ImportOptions;
+use tern_master::input_table::InputTable;
+use tern_master::load::{self as loader, Loaded};
 use tern_master::observer::Observer;
 use tern_master::runs::{Algorithm, RunOptions, set_number};
 use tern_master::sweep::{self, Distribution, Metric, Samples, Study};

@@ -22,10 +22,7 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 TERN = REPO_ROOT / "target" / "release" / "tern"
 DIST_DIR = REPO_ROOT / "dist" / "fmu"
 SYSTEMS = REPO_ROOT / "tests" / "systems"
-BUILD_HINT = (
-    "build it first: cargo build --release -p tern-master -p linear-fmu -p multirotor-fmu -p fmu-pack "
-    "&& target/release/fmu-pack --linux64 target/release --out dist/fmu (or scripts/build-fmus)"
-)
+BUILD_HINT = "build tern and the FMUs first: scripts/build-fmus"
 
 # A communication step that is exact in binary AND a whole number of nanoseconds
 # (1/512 s = 1 953 125 ns): k * H, t + H and fmpy's accumulated `time += H` are all exact,

@@ -25,10 +25,7 @@ import pytest
 from master_support import REPO_ROOT, Result, read_csv, require_dist_fmu, run_tern
 
 SCENARIOS = REPO_ROOT / "scenarios"
-BUILD = (
-    "cargo build --release -p tern-master -p multirotor-fmu -p reference-fmu -p exponential-ft-fmu "
-    "-p finite-time-fmu -p fmu-pack && target/release/fmu-pack"
-)
+BUILD = "scripts/build-fmus"
 
 
 def scenario(name: str) -> Path:

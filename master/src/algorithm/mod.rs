@@ -547,14 +547,7 @@ impl Simulation {
     /// the initial exchange), then terminates and frees the instances: `tern validate`.
     pub fn check_initialization(&self) -> Result<(), RunError> {
         let ctx = self.context();
-        let mut driver = Serial {
-            ctx: &ctx,
-            comps: (0..self.plan.comps.len()).collect(),
-            locals: Vec::new(),
-            member: Member::new(None),
-            leader: Leader::default(),
-            order: &self.order,
-        };
+        let mut driver = Serial::new(&ctx, &self.order);
         let result = driver
             .exec(Command::Instantiate)
             .and_then(|()| driver.exec(Command::Initialize));
@@ -571,14 +564,7 @@ impl Simulation {
         // the run through every observer's `finish`, so the rows before it are on disk.
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             if self.threads <= 1 {
-                let mut driver = Serial {
-                    ctx: &ctx,
-                    comps: (0..self.plan.comps.len()).collect(),
-                    locals: Vec::new(),
-                    member: Member::new(None),
-                    leader: Leader::default(),
-                    order: &self.order,
-                };
+                let mut driver = Serial::new(&ctx, &self.order);
                 self.drive(&mut driver, observers)
             } else {
                 self.run_threaded(&ctx, observers)
@@ -886,6 +872,20 @@ struct Serial<'p, 'c> {
     member: Member<'static>,
     leader: Leader,
     order: &'c [usize],
+}
+
+impl<'p, 'c> Serial<'p, 'c> {
+    /// One participant owning every component, in Gauss-Seidel `order`.
+    fn new(ctx: &'c Ctx<'p>, order: &'c [usize]) -> Self {
+        Serial {
+            ctx,
+            comps: (0..ctx.plan.comps.len()).collect(),
+            locals: Vec::new(),
+            member: Member::new(None),
+            leader: Leader::default(),
+            order,
+        }
+    }
 }
 
 impl Driver for Serial<'_, '_> {

@@ -12,7 +12,7 @@ use std::path::Path;
 
 /// Checks that `library` is a whole shared object of this platform's format. The message
 /// says what is wrong; the caller names the FMU and the binary.
-pub(crate) fn check(library: &Path) -> Result<(), String> {
+pub fn check(library: &Path) -> Result<(), String> {
     let meta = std::fs::metadata(library).map_err(|e| format!("cannot read: {e}"))?;
     if !meta.is_file() {
         return Err("not a regular file".into());
@@ -61,7 +61,7 @@ fn within(off: u64, len: u64, size: u64) -> bool {
 }
 
 /// The ELF checks (System V ABI, "ELF Header" and "Program Header").
-pub(crate) fn check_elf(b: &[u8]) -> Result<(), String> {
+pub fn check_elf(b: &[u8]) -> Result<(), String> {
     let size = b.len() as u64;
     let truncated = |what: &str| format!("truncated or corrupt ELF file ({size} bytes): {what}");
     if b.len() < 16 || &b[..4] != b"\x7fELF" {
@@ -161,7 +161,7 @@ pub(crate) fn check_elf(b: &[u8]) -> Result<(), String> {
 
 /// The PE checks (Microsoft PE/COFF specification: MS-DOS stub, COFF file header, section
 /// table).
-pub(crate) fn check_pe(b: &[u8]) -> Result<(), String> {
+pub fn check_pe(b: &[u8]) -> Result<(), String> {
     let size = b.len() as u64;
     let truncated = |what: &str| format!("truncated or corrupt PE file ({size} bytes): {what}");
     if b.len() < 64 || &b[..2] != b"MZ" {
@@ -237,38 +237,6 @@ mod tests {
         bad[4] = 9;
         assert!(check_elf(&bad).unwrap_err().contains("class 9"));
         assert!(check_elf(b"MZ not an elf").unwrap_err().contains("no ELF magic"));
-    }
-
-    /// The binaries of a packed FMU pass, and cut to 60 % they are refused (the ELF one
-    /// killed `tern run` with SIGBUS).
-    #[test]
-    fn real_fmu_binaries_pass_and_their_cuts_do_not() {
-        use std::io::Read;
-        let fmu = Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist/fmu/linear.fmu");
-        let mut z =
-            zip::ZipArchive::new(std::fs::File::open(&fmu).expect("dist/fmu/linear.fmu: run scripts/build-fmus"))
-                .unwrap();
-        let mut read = |name: &str| -> Option<Vec<u8>> {
-            let mut f = z.by_name(name).ok()?;
-            let mut b = Vec::new();
-            f.read_to_end(&mut b).unwrap();
-            Some(b)
-        };
-        let so = read("binaries/linux64/linear.so").expect("a linux64 binary");
-        if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-            assert_eq!(check_elf(&so), Ok(()));
-            let e = check_elf(&so[..so.len() * 6 / 10]).unwrap_err();
-            assert!(e.contains("truncated"), "{e}");
-        }
-        if let Some(dll) = read("binaries/win64/linear.dll") {
-            let want = if cfg!(target_arch = "x86_64") {
-                Ok(())
-            } else {
-                check_pe(&dll)
-            };
-            assert_eq!(check_pe(&dll), want);
-            assert!(check_pe(&dll[..dll.len() * 6 / 10]).is_err());
-        }
     }
 
     #[test]

@@ -1,72 +1,25 @@
-//! The C side of FMI 2.0 Co-Simulation (`fmi2FunctionTypes.h`): types, the callbacks struct
-//! and the function table resolved from an FMU's shared library.
+//! The function table resolved from an FMU's shared library; the C types of FMI 2.0
+//! (`fmi2FunctionTypes.h`) are those of `fmi2-sys`, shared with the export layer.
 
-use std::ffi::{c_char, c_int, c_void};
+use std::ffi::c_void;
 use std::path::Path;
 
 use libloading::Library;
 
 use super::ImportError;
 
-/// `fmi2Component`.
-pub(crate) type Component = *mut c_void;
-/// `fmi2FMUstate`.
-pub(crate) type FmuState = *mut c_void;
-/// `fmi2Status` (an enum in C, passed as `int`).
-pub(crate) type Status = c_int;
-/// `fmi2Boolean`.
-pub(crate) type Boolean = c_int;
-/// `fmi2ValueReference`.
-pub(crate) type Vr = u32;
-
-/// `fmi2OK`.
-pub(crate) const OK: Status = 0;
-/// `fmi2Warning`.
-pub(crate) const WARNING: Status = 1;
-/// `fmi2Discard`.
-pub(crate) const DISCARD: Status = 2;
-/// `fmi2Error`.
-pub(crate) const ERROR: Status = 3;
-/// `fmi2Fatal`.
-pub(crate) const FATAL: Status = 4;
-/// `fmi2Pending`.
-pub(crate) const PENDING: Status = 5;
-
-/// `fmi2CoSimulation` (`fmi2Type`).
-pub(crate) const CO_SIMULATION: c_int = 1;
-/// `fmi2LastSuccessfulTime` (`fmi2StatusKind`).
-pub(crate) const LAST_SUCCESSFUL_TIME: c_int = 2;
-/// `fmi2Terminated` (`fmi2StatusKind`).
-pub(crate) const TERMINATED: c_int = 3;
-
-/// The name of an `fmi2Status` value.
-pub(crate) fn status_name(s: Status) -> String {
-    match s {
-        OK => "OK".into(),
-        WARNING => "Warning".into(),
-        DISCARD => "Discard".into(),
-        ERROR => "Error".into(),
-        FATAL => "Fatal".into(),
-        PENDING => "Pending".into(),
-        other => format!("status {other}"),
-    }
-}
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct CallbackFunctions {
-    /// `logger` (C-variadic: the `fmi2-logger` shim).
-    pub logger: Option<fmi2_logger::LoggerFn>,
-    /// `allocateMemory` (`calloc` semantics).
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    /// `freeMemory`.
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    /// `stepFinished` (null: this importer never steps asynchronously).
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
-    /// `componentEnvironment`: passed back as the logger's first argument.
-    pub component_environment: *mut c_void,
-}
+pub(crate) use fmi2_sys::{
+    CO_SIMULATION, CallbackFunctions, Component, DISCARD, FATAL, FmuState, LAST_SUCCESSFUL_TIME, OK, PENDING, Status,
+    TERMINATED, WARNING, status_name,
+};
+use fmi2_sys::{
+    ComponentFn as Simple, DoStepFn as DoStep, FreeInstanceFn as FreeInstance, GetFmuStateFn as GetFmuState,
+    GetIntegerFn as GetInteger, GetIntegerStatusFn as GetBooleanStatus, GetRealFn as GetReal,
+    GetRealStatusFn as GetRealStatus, GetStringFn as GetString, InstantiateFn as Instantiate,
+    SetDebugLoggingFn as SetDebugLogging, SetFmuStateFn as SetFmuState, SetIntegerFn as SetInteger,
+    SetRealFn as SetReal, SetRealInputDerivativesFn as SetRealInputDerivatives, SetStringFn as SetString,
+    SetupExperimentFn as SetupExperiment,
+};
 
 unsafe extern "C" {
     // The C library's allocator, for FMUs that use the memory callbacks: the signatures are
@@ -82,32 +35,6 @@ pub(crate) fn memory_callbacks() -> (
 ) {
     (calloc, free)
 }
-
-type Instantiate = unsafe extern "C" fn(
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const CallbackFunctions,
-    Boolean,
-    Boolean,
-) -> Component;
-type FreeInstance = unsafe extern "C" fn(Component);
-type SetupExperiment = unsafe extern "C" fn(Component, Boolean, f64, f64, Boolean, f64) -> Status;
-type Simple = unsafe extern "C" fn(Component) -> Status;
-type GetReal = unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> Status;
-type SetReal = unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> Status;
-type GetInteger = unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> Status;
-type SetInteger = unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> Status;
-type GetString = unsafe extern "C" fn(Component, *const Vr, usize, *mut *const c_char) -> Status;
-type SetString = unsafe extern "C" fn(Component, *const Vr, usize, *const *const c_char) -> Status;
-type SetRealInputDerivatives = unsafe extern "C" fn(Component, *const Vr, usize, *const c_int, *const f64) -> Status;
-type DoStep = unsafe extern "C" fn(Component, f64, f64, Boolean) -> Status;
-type GetFmuState = unsafe extern "C" fn(Component, *mut FmuState) -> Status;
-type SetFmuState = unsafe extern "C" fn(Component, FmuState) -> Status;
-type GetRealStatus = unsafe extern "C" fn(Component, c_int, *mut f64) -> Status;
-type GetBooleanStatus = unsafe extern "C" fn(Component, c_int, *mut Boolean) -> Status;
-type SetDebugLogging = unsafe extern "C" fn(Component, Boolean, usize, *const *const c_char) -> Status;
 
 /// The FMI 2.0 Co-Simulation functions of one shared library.
 #[derive(Debug, Clone, Copy)]

@@ -1,4 +1,4 @@
-//! The per-instance log sink: receives the FMU's messages through the `fmi2-logger` shim,
+//! The per-instance log sink: receives the FMU's messages through the `fmi2-sys` logger shim,
 //! keeps the last [`LOG_LINES`] for error reports and prints them live when verbose.
 
 use std::collections::VecDeque;
@@ -9,7 +9,7 @@ use std::ptr::NonNull;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use fmi2_logger::LogEnv;
+use fmi2_sys::logger::LogEnv;
 
 use super::ffi::{self, CallbackFunctions};
 
@@ -103,7 +103,7 @@ impl InstanceLog {
         let env = NonNull::from(Box::leak(Box::new(LogEnv::new(sink, state.as_ptr().cast()))));
         let (allocate, free) = ffi::memory_callbacks();
         let callbacks = NonNull::from(Box::leak(Box::new(CallbackFunctions {
-            logger: Some(fmi2_logger::LOGGER),
+            logger: Some(fmi2_sys::logger::LOGGER),
             allocate_memory: Some(allocate),
             free_memory: Some(free),
             step_finished: None,

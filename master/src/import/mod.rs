@@ -38,6 +38,7 @@ mod fmu;
 mod instance;
 mod log;
 
+pub use binary::{check as check_library, check_elf, check_pe};
 pub use cache::{MARKER, cache_root, content_hash};
 pub(crate) use cache::{MAX_ENTRY_BYTES, copy_bounded};
 pub use describe::{FmuVariable, FmuVariableType, StartValue, slave_description, variables};
