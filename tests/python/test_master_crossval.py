@@ -570,7 +570,7 @@ def write_bytes(path: Path, data: bytes) -> Path:
     return path
 
 
-def test_no_input_makes_tern_panic(linear_fmu, multirotor, tmp_path) -> None:
+def test_no_bad_input_makes_tern_panic(linear_fmu, multirotor, tmp_path) -> None:
     """A sweep of broken files and arguments: every one is an error (exit 1 or 2, clap's usage
     errors are 2), never a panic."""
     import zipfile

@@ -141,4 +141,26 @@ def test_plot_of_path_and_vehicle(tmp_path):
     run(tmp_path, "auv-path-circle", extra=["--plot", str(png), "--plot-var", "path.p_d[1],auv.p[1]",
                                            "--plot-var", "path.p_d[2],auv.p[2]",
                                            "--plot-var", "ctrl.tau_e,ctrl.n_e"])
-    assert png.is_file() and png.stat().st_size > 1000
+    # Three panels (one per --plot-var) of 260 pixels below the title: 1100 x 840. Each series has
+    # its colour (plotters' Palette99, taken in the order of the recorded columns: path, ctrl,
+    # auv) and its stroke lies in its own panel. The path's strokes are mostly under the
+    # vehicle's, drawn after them (the vehicle follows the path), so fewer of their pixels show.
+    from PIL import Image
+
+    img = Image.open(png).convert("RGB")
+    assert img.size == (1100, 3 * 260 + 60)
+    pixels = np.asarray(img)
+    series = [  # colour, panel, least visible stroke pixels
+        ((230, 25, 75), 0, 50),  # path.p_d[1]
+        ((60, 180, 75), 1, 50),  # path.p_d[2]
+        ((255, 225, 25), 2, 300),  # ctrl.tau_e
+        ((0, 130, 200), 2, 300),  # ctrl.n_e
+        ((245, 130, 48), 0, 300),  # auv.p[1]
+        ((145, 30, 180), 1, 300),  # auv.p[2]
+    ]
+    for k, (rgb, want, least) in enumerate(series):
+        rows, cols = np.nonzero(np.all(pixels == rgb, axis=2))
+        stroke = rows[cols < 950]  # the legend boxes sit at the right edge
+        assert stroke.size > least, f"series {k} is not drawn ({stroke.size} pixels)"
+        panel = int(np.median(stroke) * 3 // img.size[1])
+        assert panel == want, f"series {k} is drawn in panel {panel}, not {want}"

@@ -180,8 +180,38 @@ const OFFSETS: [[f64; 2]; 5] = [[0.0, 0.0], [-3.0, -3.0], [-3.0, 3.0], [-6.0, -6
 
 #[test]
 fn initializes_with_defaults() {
+    // With the defaults the vehicle is at rest at the origin (nu = 0, r = 0, psi = 0), nothing
+    // is estimated yet (b_hat = 0, w3_hat = 0) and the path parameter does not move (v_r = 0):
+    // h2 = 0, and with delta = (delta1, 0) the law of seed 003 sec. 4.2 reduces to
+    // mu = (k_e e1 / m11 - delta1, k_e e2 / m22), tau_u = -e1/m11 - k_mu mu1 (gamma1 = m22 delta2 = 0),
+    // r_d = 0 when e2 = 0, and tau_r = -gamma^T M mu = m11 delta1 m22 mu2 = 0.
     let c = Local::<Consensus>::new(|_| {}).unwrap();
-    assert!(c.real(vr::TAU_X).is_finite());
+    let (m11, k_e, k_mu) = (c.real(vr::M11), c.real(vr::K_E), c.real(vr::K_MU));
+    let (delta1, delta2) = (c.real(vr::DELTA), c.real(vr::DELTA + 1));
+    assert_eq!(delta2, 0.0, "the closed form below assumes delta2 = 0");
+    let (e1, e2) = (c.real(vr::E), c.real(vr::E + 1));
+    // The default circle starts 15 m north of the vehicle (radius 15 m about the origin).
+    assert!(
+        (e1.hypot(e2) - c.real(vr::PATH_RADIUS)).abs() < 1e-12,
+        "e = ({e1}, {e2})"
+    );
+    assert_eq!(e2, 0.0);
+    let mu1 = k_e * e1 / m11 - delta1;
+    assert!(
+        (c.real(vr::MU) - mu1).abs() < 1e-12 * mu1.abs(),
+        "mu1 {}",
+        c.real(vr::MU)
+    );
+    assert_eq!(c.real(vr::MU + 1), 0.0);
+    let tau_u = -e1 / m11 - k_mu * mu1;
+    assert!(
+        (c.real(vr::TAU_X) - tau_u).abs() < 1e-12 * tau_u.abs(),
+        "tau_u {} vs {tau_u}",
+        c.real(vr::TAU_X)
+    );
+    assert_eq!(c.real(vr::R_D), 0.0);
+    assert_eq!(c.real(vr::TAU_N), 0.0);
+    assert_eq!(c.real(vr::FORMATION_ERROR), e1.abs());
 }
 
 #[test]
