@@ -7,12 +7,12 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use model_description::{Causality, Initial, Variability};
+use model_description::{Causality, Variability};
 
 use crate::fsm::{Call, State};
 use crate::log::{Category, Ctx, Logger, Status};
 use crate::state::{StateError, StateReader, StateWriter};
-use crate::vars::{Kind, Store, Table, Variable};
+use crate::vars::{Kind, Settable, Store, Table, Variable};
 use crate::{Model, ModelError, describe, ticks};
 
 /// A failed call: the status to return and the message to log.
@@ -360,36 +360,39 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| Fault::error(format!("{func}: unknown {} value reference {vr}", kind.name())))
     }
 
-    fn check_settable(&self, v: &Variable, func: &str) -> Result<(), Fault> {
-        let init = v.effective_initial();
-        let ok = v.variability != Variability::Constant
-            && match self.core.state {
-                State::Instantiated => {
-                    v.causality == Causality::Input || matches!(init, Some(Initial::Exact | Initial::Approx))
-                }
-                State::InitializationMode => v.causality == Causality::Input || init == Some(Initial::Exact),
-                State::StepComplete => {
-                    v.causality == Causality::Input
-                        || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
-                }
-                _ => false,
-            };
-        if ok {
-            Ok(())
-        } else {
-            let what = match (v.causality, v.variability) {
-                (Causality::Parameter, Variability::Fixed) => "fixed parameter",
-                (Causality::Parameter, _) => "parameter",
-                (Causality::Output, _) => "output",
-                (Causality::CalculatedParameter, _) => "calculated parameter",
-                _ => "variable",
-            };
-            Err(Fault::error(format!(
-                "{func}: {what} '{}' cannot be set in state {}",
-                v.name,
-                self.core.state.name()
-            )))
+    /// The variable `vr` of type `kind`, when it may be set in the current state.
+    fn settable(&self, kind: Kind, vr: u32, func: &str) -> Result<&Variable, Fault> {
+        let (v, settable) = self
+            .table
+            .get_settable(kind, vr)
+            .ok_or_else(|| Fault::error(format!("{func}: unknown {} value reference {vr}", kind.name())))?;
+        let state = match self.core.state {
+            State::Instantiated => Settable::INSTANTIATED,
+            State::InitializationMode => Settable::INITIALIZATION_MODE,
+            State::StepComplete => Settable::STEP_COMPLETE,
+            _ => 0,
+        };
+        if settable.contains(state) {
+            return Ok(v);
         }
+        self.not_settable(v, func)
+    }
+
+    /// The refusal of a set the state machine does not allow, naming the kind of variable.
+    #[cold]
+    fn not_settable<'t>(&self, v: &'t Variable, func: &str) -> Result<&'t Variable, Fault> {
+        let what = match (v.causality, v.variability) {
+            (Causality::Parameter, Variability::Fixed) => "fixed parameter",
+            (Causality::Parameter, _) => "parameter",
+            (Causality::Output, _) => "output",
+            (Causality::CalculatedParameter, _) => "calculated parameter",
+            _ => "variable",
+        };
+        Err(Fault::error(format!(
+            "{func}: {what} '{}' cannot be set in state {}",
+            v.name,
+            self.core.state.name()
+        )))
     }
 
     fn after_set(&mut self, tunable_changed: bool) -> Result<(), Fault> {
@@ -405,8 +408,7 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fault> {
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::Real, vr, "fmi2SetReal")?;
-            self.check_settable(v, "fmi2SetReal")?;
+            let v = self.settable(Kind::Real, vr, "fmi2SetReal")?;
             if !x.is_finite() {
                 return Err(Fault::error(format!(
                     "fmi2SetReal: value {x} for '{}' is not a finite number",
@@ -441,8 +443,7 @@ impl<M: Model> Instance<M> {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fault> {
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::Integer, vr, "fmi2SetInteger")?;
-            self.check_settable(v, "fmi2SetInteger")?;
+            let v = self.settable(Kind::Integer, vr, "fmi2SetInteger")?;
             let xf = x as f64;
             if v.min.is_some_and(|m| xf < m) || v.max.is_some_and(|m| xf > m) {
                 return Err(Fault::error(format!(
@@ -462,8 +463,7 @@ impl<M: Model> Instance<M> {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Fault> {
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::Boolean, vr, "fmi2SetBoolean")?;
-            self.check_settable(v, "fmi2SetBoolean")?;
+            let v = self.settable(Kind::Boolean, vr, "fmi2SetBoolean")?;
             tunable |= v.causality == Causality::Parameter;
             self.core.store.boolean[vr as usize] = x;
         }
@@ -474,8 +474,7 @@ impl<M: Model> Instance<M> {
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Fault> {
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::String, vr, "fmi2SetString")?;
-            self.check_settable(v, "fmi2SetString")?;
+            let v = self.settable(Kind::String, vr, "fmi2SetString")?;
             tunable |= v.causality == Causality::Parameter;
             self.core.store.string[vr as usize] = x.to_owned();
         }

@@ -288,6 +288,48 @@ impl Store {
     }
 }
 
+/// The states of the FMI 2.0 state machine in which a variable may be set (FMI 2.0.4 section
+/// 4.2.4, table of allowed calls and the conditions on causality, variability and initial),
+/// as bits: [`Settable::INSTANTIATED`], [`Settable::INITIALIZATION_MODE`],
+/// [`Settable::STEP_COMPLETE`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Settable(u8);
+
+impl Settable {
+    /// In Instantiated: inputs and variables with initial exact or approx.
+    pub const INSTANTIATED: u8 = 1;
+    /// In Initialization Mode: inputs and variables with initial exact.
+    pub const INITIALIZATION_MODE: u8 = 2;
+    /// In Step Complete: inputs and tunable parameters.
+    pub const STEP_COMPLETE: u8 = 4;
+
+    /// The states in which `v` may be set (never a constant).
+    pub fn of(v: &Variable) -> Settable {
+        if v.variability == Variability::Constant {
+            return Settable(0);
+        }
+        let init = v.effective_initial();
+        let input = v.causality == Causality::Input;
+        let mut bits = 0;
+        if input || matches!(init, Some(Initial::Exact | Initial::Approx)) {
+            bits |= Self::INSTANTIATED;
+        }
+        if input || init == Some(Initial::Exact) {
+            bits |= Self::INITIALIZATION_MODE;
+        }
+        if input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable) {
+            bits |= Self::STEP_COMPLETE;
+        }
+        Settable(bits)
+    }
+
+    /// Whether any of the state bits `state` is set.
+    #[inline]
+    pub fn contains(self, state: u8) -> bool {
+        self.0 & state != 0
+    }
+}
+
 /// Index of a variable in the table, per value reference of one base type.
 #[derive(Debug, Clone, Default)]
 struct Lookup(Vec<u32>);
@@ -321,6 +363,8 @@ impl Lookup {
 #[derive(Debug, Clone)]
 pub struct Table {
     vars: Vec<Variable>,
+    /// Per variable (table order): in which states `fmi2Set*` may set it ([`Settable`]).
+    settable: Vec<Settable>,
     real_outputs: Vec<(u32, usize)>,
     real_output_runs: Vec<std::ops::Range<usize>>,
     real: Lookup,
@@ -339,6 +383,7 @@ impl Table {
     pub fn new(vars: Vec<Variable>) -> Result<Self, String> {
         let mut t = Table {
             vars: Vec::new(),
+            settable: Vec::new(),
             real_outputs: Vec::new(),
             real_output_runs: Vec::new(),
             real: Lookup::default(),
@@ -413,6 +458,7 @@ impl Table {
                 _ => t.real_output_runs.push(vr..vr + 1),
             }
         }
+        t.settable = vars.iter().map(Settable::of).collect();
         t.vars = vars;
         Ok(t)
     }
@@ -431,6 +477,18 @@ impl Table {
     /// finiteness after every step, a slice at a time).
     pub fn real_output_runs(&self) -> &[std::ops::Range<usize>] {
         &self.real_output_runs
+    }
+
+    /// The variable of base type `kind` with value reference `vr`, and the states in which it
+    /// may be set (computed once, when the table is built: `fmi2SetReal` asks for every value).
+    pub fn get_settable(&self, kind: Kind, vr: u32) -> Option<(&Variable, Settable)> {
+        let l = match kind {
+            Kind::Real => &self.real,
+            Kind::Integer => &self.integer,
+            Kind::Boolean => &self.boolean,
+            Kind::String => &self.string,
+        };
+        l.get(vr).map(|i| (&self.vars[i], self.settable[i]))
     }
 
     /// The variable of base type `kind` with value reference `vr`.
@@ -515,6 +573,30 @@ mod tests {
         let mut v = table();
         v.push(Variable::parameter(42, "k", "nan", f64::NAN));
         assert!(Table::new(v).unwrap_err().contains("not finite"));
+    }
+
+    /// FMI 2.0.4 section 4.2.4: which variables fmi2Set* may set in each state.
+    #[test]
+    fn settable_states_follow_the_standard() {
+        let (i, m, c) = (
+            Settable::INSTANTIATED,
+            Settable::INITIALIZATION_MODE,
+            Settable::STEP_COMPLETE,
+        );
+        let cases = [
+            (Variable::parameter(0, "fixed", "", 1.0), [true, true, false]),
+            (Variable::tunable(0, "tunable", "", 1.0), [true, true, true]),
+            (Variable::input(0, "u", "", 0.0), [true, true, true]),
+            (Variable::output(0, "y", ""), [false, false, false]),
+        ];
+        for (v, want) in cases {
+            let s = Settable::of(&v);
+            assert_eq!([s.contains(i), s.contains(m), s.contains(c)], want, "{}", v.name);
+            assert!(!s.contains(0), "no state is the empty set");
+        }
+        let mut constant = Variable::parameter(0, "k", "", 1.0);
+        constant.variability = Variability::Constant;
+        assert_eq!(Settable::of(&constant), Settable::default());
     }
 
     #[test]

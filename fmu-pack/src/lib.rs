@@ -68,9 +68,9 @@ pub fn all() -> Vec<Entry> {
 /// Where the built libraries are.
 #[derive(Debug, Clone)]
 pub struct Binaries {
-    /// `target/fmu` (Linux `.so`, `scripts/build-fmus`).
+    /// `target/release` (Linux `.so`).
     pub linux64: PathBuf,
-    /// `target/x86_64-pc-windows-gnu/fmu` (Windows `.dll`), if built.
+    /// `target/x86_64-pc-windows-gnu/release` (Windows `.dll`), if built.
     pub win64: Option<PathBuf>,
 }
 

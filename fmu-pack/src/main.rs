@@ -7,7 +7,7 @@ use std::process::ExitCode;
 const USAGE: &str = "usage: fmu-pack [--linux64 DIR] [--win64 DIR] [--out DIR] [--snapshots DIR] [--update-snapshots] [--scenarios DIR]";
 
 fn main() -> ExitCode {
-    let mut linux64 = PathBuf::from("target/fmu");
+    let mut linux64 = PathBuf::from("target/release");
     let mut win64 = None;
     let mut out = PathBuf::from("dist/fmu");
     let mut snapshots = PathBuf::from("modelDescription/snapshots");
