@@ -276,6 +276,30 @@ def autopilot(k: Gains, z_ref, psi_ref, meas, I, n_ff):
 # the closed loop
 
 
+def advance(plant: Remus, solver, x, act, commands, h: float, t: float):
+    """One communication step of the plant with its actuators: the shaft and the two fins follow
+    their commands (clipped to their limits) through the closed-form lags of `lag`, and the
+    vehicle is integrated by `solver` (DOP853 with right-hand side rhs(s, y, fn)) piece by piece
+    between the corners of the fins' rate limit. Returns the new state and actuator positions."""
+    fn, corners = [], []
+    limits = ((plant.T_n, math.inf, plant.n_max), (plant.T_delta, plant.delta_rate, plant.delta_max),
+              (plant.T_delta, plant.delta_rate, plant.delta_max))
+    for x0, c, (T, rate, lim) in zip(act, commands, limits):
+        f, corner = lag(x0, min(max(c, -lim), lim), T, rate, h)
+        fn.append(f)
+        if corner is not None and corner > 0.0:
+            corners.append(corner)
+    s0 = 0.0
+    for s1 in sorted(corners) + [h]:
+        solver.set_initial_value(x, s0).set_f_params(fn)
+        x = solver.integrate(s1)
+        if not solver.successful():
+            raise RuntimeError(f"integration failed at t = {t + s0}")
+        s0 = s1
+    x[3:7] /= np.linalg.norm(x[3:7])
+    return x, [f(h) for f in fn]
+
+
 def simulate(t_end: float = 260.0, h: float = 0.02, k: Gains = Gains(), integrator_inputs: str = "end",
              rtol: float = 1e-10, atol: float = 1e-12) -> dict[str, np.ndarray]:
     plant = Remus()
@@ -319,23 +343,7 @@ def simulate(t_end: float = 260.0, h: float = 0.02, k: Gains = Gains(), integrat
             out[key].append(val)
         if i == N:
             break
-        fn, corners = [], []
-        for (x0, c, T, rate, lim) in ((act[0], n_c, plant.T_n, math.inf, plant.n_max),
-                                      (act[1], dr_c, plant.T_delta, plant.delta_rate, plant.delta_max),
-                                      (act[2], ds_c, plant.T_delta, plant.delta_rate, plant.delta_max)):
-            f, corner = lag(x0, min(max(c, -lim), lim), T, rate, h)
-            fn.append(f)
-            if corner is not None and corner > 0.0:
-                corners.append(corner)
-        s0 = 0.0
-        for s1 in sorted(corners) + [h]:
-            solver.set_initial_value(x, s0).set_f_params(fn)
-            x = solver.integrate(s1)
-            if not solver.successful():
-                raise RuntimeError(f"integration failed at t = {t + s0}")
-            s0 = s1
-        x[3:7] /= np.linalg.norm(x[3:7])
-        act = [f(h) for f in fn]
+        x, act = advance(plant, solver, x, act, (n_c, dr_c, ds_c), h, t)
         if integrator_inputs == "end":
             meas_end, _ = measure(x)
             _, di = autopilot(k, z_ref, psi_ref, meas_end, I, n_ff)  # the set-point of t_k (the step's time)

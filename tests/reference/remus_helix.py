@@ -52,7 +52,7 @@ import numpy as np
 from scipy.integrate import ode
 
 import remus_depth_heading as rdh
-from remus_depth_heading import Remus, cross3, euler_zyx, lag, rotation
+from remus_depth_heading import Remus, cross3, euler_zyx, rotation
 
 
 def nu_dot_current(plant: Remus, nu, R, tau, v_c) -> list[float]:
@@ -316,23 +316,7 @@ def simulate(t_end: float = 200.0, h: float = 0.05, k: Gains = Gains(), current:
         if i == N:
             break
         varpi = varpi + h * kin["u_p"]
-        fn, corners = [], []
-        for (x0, cmd, T, rate, lim) in ((act[0], c["n_cmd"], plant.T_n, math.inf, plant.n_max),
-                                        (act[1], c["delta_r"], plant.T_delta, plant.delta_rate, plant.delta_max),
-                                        (act[2], c["delta_s"], plant.T_delta, plant.delta_rate, plant.delta_max)):
-            f, corner = lag(x0, min(max(cmd, -lim), lim), T, rate, h)
-            fn.append(f)
-            if corner is not None and corner > 0.0:
-                corners.append(corner)
-        s0 = 0.0
-        for s1 in sorted(corners) + [h]:
-            solver.set_initial_value(x, s0).set_f_params(fn)
-            x = solver.integrate(s1)
-            if not solver.successful():
-                raise RuntimeError(f"integration failed at t = {i * h + s0}")
-            s0 = s1
-        x[3:7] /= np.linalg.norm(x[3:7])
-        act = [f(h) for f in fn]
+        x, act = rdh.advance(plant, solver, x, act, (c["n_cmd"], c["delta_r"], c["delta_s"]), h, i * h)
         # the controller steps with the outputs of t_k + h and its weights of t_k
         _, c1, _, _, _ = evaluate(x, act, varpi, W, xi)
         newW = {"f": [], "g": []}
