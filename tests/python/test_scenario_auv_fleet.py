@@ -7,13 +7,33 @@ send instant t_s = 0.2 j with t_s + 0.5 <= t, exactly; fmpy's read_ssd reads the
 Determinism: a 6-vehicle fleet with delay, sampling, loss and switching gives byte-identical CSVs
 with 1 and 2 Jacobi threads.
 
-auv-fleet-consensus (5 vehicles, ring, leader -> vehicle 1, sign law): after 20 s the
-path-parameter disagreement max|varpi_i - varpi_j| stays below 0.7 (the sampled sign term
-chatters: beta h = 0.1 per step); formation errors below 0.6 m after 60 s; the mean path rate and
-the mean northward speed of every vehicle over 60..120 s equal the leader's 0.5 m/s within 0.02.
+auv-fleet-consensus (5 vehicles, ring, leader -> vehicle 1, sign law) and auv-fleet-switching (the same ring,
+one pair of ring edges down per 10 s window, the leader link always on), run by tern's default Gauss-Seidel,
+are compared row by row with tests/reference/fleet_consensus.py, which re-writes the fleet from seed 003
+sec. 4.2, the consensus FMU's documented equations (backstepping path following, adaptation of b_hat, w3_hat
+with their projections, the sampled sign law with the neighbours extrapolated by h, the path-speed and r_d'
+filters), the generator's scenarios and the master's link and Gauss-Seidel semantics (numpy + scipy, no
+project code; the auv3 plant of tests/reference/leader_follower.py at DOP853 rtol 1e-11, tau held over each
+step, the controllers stepped in tern's order leader, auv1, ctrl1, ..., auv5, ctrl5 from their plants at the
+end of the step; linked inputs hold the value of the communication point, plain wires are refreshed, so in
+auv-fleet-consensus, whose nbr_varpi_dot connections are plain wires, ctrl2 reads ctrl1's new rate next to its
+old varpi: modelled, and test_the_gauss_seidel_wiring_is_seen shows it matters).
 
-auv-fleet-switching (ring, one edge down per 10 s window, the leader link always on): the
-statuses switch as scheduled; disagreement below 1.5 after 20 s, mean path rate 0.5 within 0.03.
+Stated tolerances (whole 120 s, every communication point, every vehicle): varpi and varpi' 1e-12 (measured:
+bit-identical, the consensus does not depend on the plants and the reference does the FMU's additions in its
+order), positions 5e-5 m, headings 2e-4 rad, e and |e| 1e-4 m, north speed 5e-5 m/s, tau_u 3e-4 N, tau_r 5e-3
+N m, b_hat 1e-4 N. Measured (consensus / switching): 5.0e-6 / 8.3e-7 m, 2.0e-5 / 4.8e-6 rad, e 7.4e-6 / 1.4e-6
+m, |e| 4.9e-6 / 6.9e-7 m, north speed 4.5e-6 / 8.5e-7 m/s, tau_u 2.9e-5 / 5.5e-6 N, tau_r 4.6e-4 / 8.1e-5 N m,
+b_hat 9.2e-6 / 2.3e-6 N. All of it is the plants' RK4 at h_max = 10 ms (0.1 s steps, the early turns at
+|r_d| = r_max): with h_max = 2.5 ms the positions come 270x closer (test_the_residual_is_the_plants_integrator).
+The tolerances leave about 10x margin; a consensus gain alpha misread by 10 % moves varpi by 0.59 and a path
+gain k_e misread by 10 % moves the vehicles by 14 cm (test_a_misread_gain_is_caught).
+
+Headline figures, computed from both runs and asserted equal (disagreement and path rates exactly, the formation
+error and speeds to 1e-4): consensus: disagreement max|varpi_i - varpi_j| after 20 s 0.558 (the sampled sign
+term chatters, beta h = 0.1 per step; band < 0.7), formation error after 60 s 0.339 m (< 0.6), mean path rate
+and northward speed over 60..120 s within 0.0075 of the leader's 0.5 m/s (band 0.02); switching: disagreement
+1.201 (< 1.5), formation error 0.561 m, mean path rate within 0.013 (band 0.03).
 
 Delayed law (law 1, seed 003 "communication with time delay"), with the leader as vertex 0,
 w_0 = v t, A_n = D^-1 A (row-normalised weights of the vehicles, leader included in D):
@@ -40,8 +60,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from master_support import REPO_ROOT, read_csv, require_dist_fmu, run_tern
+
+sys.path.insert(0, str(REPO_ROOT / "tests" / "reference"))
+import fleet_consensus as fleet  # noqa: E402
 
 SCENARIOS = REPO_ROOT / "scenarios"
 N = 5
@@ -141,39 +165,132 @@ def test_fleet_results_are_bit_identical_for_one_and_two_threads(tmp_path):
     assert set(np.unique(ok)) == {0.0, 1.0}, "the switching schedule takes links down"
 
 
-def test_consensus_formation_fixed_topology(tmp_path):
-    r = run_scenario("auv-fleet-consensus", tmp_path)
-    w = varpis(r)
-    spread = w.max(1) - w.min(1)
-    late = window(r, 20.0)
-    assert spread[0] == 3.0
-    assert spread[late].max() < 0.7, f"disagreement after 20 s: {spread[late].max():.3f}"
-    fe = np.stack([r[f"ctrl{i}.formation_error"] for i in range(1, N + 1)], axis=1)
-    assert fe[window(r, 60.0)].max() < 0.6, f"formation error after 60 s: {fe[window(r, 60.0)].max():.3f} m"
-    steady = window(r, 60.0, 120.0)
+TOL = {"varpi": 1e-12, "rate": 1e-12, "p": 5e-5, "psi": 2e-4, "e": 1e-4, "fe": 1e-4, "north": 5e-5, "tau_u": 3e-4,
+       "tau_r": 5e-3, "b_hat": 1e-4}
+
+
+def run_gs(tmp: Path, name: str, *extra: str):
+    for fmu in ("auv3", "consensus", "path"):
+        require_dist_fmu(fmu)
+    out = tmp / f"{name}-gs.csv"
+    run_tern(["run", SCENARIOS / f"{name}.ssp", "--step", "0.1", "--quiet", "--record", "*", "-o", out, *extra],
+             timeout=120)
+    return read_csv(out)
+
+
+def deviations(r, s) -> dict[str, float]:
+    assert np.allclose(r.time, s["t"], rtol=0, atol=1e-9)
+    d = {k: 0.0 for k in TOL}
+
+    def worst(key, x):
+        d[key] = max(d[key], float(np.max(np.abs(x))))
     for i in range(1, N + 1):
-        rate = r[f"ctrl{i}.varpi_dot"][steady].mean()
-        speed = r[f"auv{i}.v_world[1]"][steady].mean()
-        assert abs(rate - V_LEADER) < 0.02, f"vehicle {i}: mean path rate {rate:.4f}"
-        assert abs(speed - V_LEADER) < 0.02, f"vehicle {i}: mean north speed {speed:.4f} m/s"
+        k = i - 1
+        worst("varpi", r[f"ctrl{i}.varpi"] - s["varpi"][:, k])
+        worst("rate", r[f"ctrl{i}.varpi_dot"] - s["rate"][:, k])
+        worst("p", np.hypot(r[f"auv{i}.p[1]"] - s["x"][:, k, 0], r[f"auv{i}.p[2]"] - s["x"][:, k, 1]))
+        worst("psi", (r[f"auv{i}.euler[3]"] - s["x"][:, k, 2] + np.pi) % (2 * np.pi) - np.pi)
+        worst("e", np.column_stack([r[f"ctrl{i}.e[1]"], r[f"ctrl{i}.e[2]"]]) - s["e"][:, k])
+        worst("fe", r[f"ctrl{i}.formation_error"] - s["fe"][:, k])
+        worst("north", r[f"auv{i}.v_world[1]"] - s["v_world"][:, k, 0])
+        worst("tau_u", r[f"ctrl{i}.tau[1]"] - s["tau"][:, k, 0])
+        worst("tau_r", r[f"ctrl{i}.tau[6]"] - s["tau"][:, k, 1])
+        worst("b_hat", np.column_stack([r[f"ctrl{i}.b_hat[1]"], r[f"ctrl{i}.b_hat[2]"]]) - s["b_hat"][:, k])
+    return d
 
 
-def test_consensus_formation_switching_topology(tmp_path):
-    r = run_scenario("auv-fleet-switching", tmp_path)
+def tern_bands(r):
+    st = lambda key: np.column_stack([r[key.format(i)] for i in range(1, N + 1)])  # noqa: E731
+    return fleet.bands(r.time, varpis(r), st("ctrl{}.formation_error"), st("ctrl{}.varpi_dot"), st("auv{}.v_world[1]"))
+
+
+@pytest.fixture(scope="module")
+def fleet_runs(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("fleet_gs")
+    return {"consensus": run_gs(tmp, "auv-fleet-consensus"), "switching": run_gs(tmp, "auv-fleet-switching")}
+
+
+@pytest.fixture(scope="module")
+def fleet_refs(fleet_runs):
+    return {"consensus": fleet.simulate(float(fleet_runs["consensus"].time[-1])),
+            "switching": fleet.simulate(float(fleet_runs["switching"].time[-1]), switch_every=10.0)}
+
+
+def check(d, what):
+    print(f"\n{what}: max |tern - reference| over 120 s: " + ", ".join(f"{k} {v:.1e}" for k, v in d.items()))
+    for k, tol in TOL.items():
+        assert d[k] <= tol, f"{what}: {k} differs from the reference by {d[k]:.3e} (> {tol:.0e})"
+
+
+@pytest.mark.parametrize("name", ["consensus", "switching"])
+def test_the_fleet_equals_the_reference(fleet_runs, fleet_refs, name):
+    check(deviations(fleet_runs[name], fleet_refs[name]), f"auv-fleet-{name}")
+
+
+def test_the_residual_is_the_plants_integrator(fleet_refs, tmp_path):
+    """With a 4x shorter plant step the positions come more than 50x closer (measured 270x)."""
+    coarse = deviations(run_gs(tmp_path, "auv-fleet-consensus"), fleet_refs["consensus"])
+    fine = deviations(run_gs(tmp_path, "auv-fleet-consensus",
+                             *[a for i in range(1, N + 1) for a in ("--param", f"auv{i}.h_max=0.0025")]),
+                      fleet_refs["consensus"])
+    print(f"\n|p - p_ref|: h_max 10 ms {coarse['p']:.2e}, 2.5 ms {fine['p']:.2e}")
+    assert fine["p"] < coarse["p"] / 50 and fine["tau_r"] < coarse["tau_r"] / 50
+    assert fine["varpi"] == 0.0
+
+
+def test_a_misread_gain_is_caught(fleet_runs):
+    """The comparison can fail: alpha 10 % off moves the path parameters (0.59), k_e 10 % off the vehicles
+    (14 cm), far beyond the tolerances."""
+    r = fleet_runs["consensus"]
+    d_alpha = deviations(r, fleet.simulate(float(r.time[-1]), fleet.misread(alpha=1.1)))
+    d_ke = deviations(r, fleet.simulate(float(r.time[-1]), fleet.misread(k_e=2.2)))
+    print(f"\nalpha = 1.1: max |dvarpi| = {d_alpha['varpi']:.3f}; k_e = 2.2: max |dp| = {d_ke['p'] * 100:.1f} cm")
+    assert d_alpha["varpi"] > 0.1 and d_alpha["p"] > 1000 * TOL["p"]
+    assert d_ke["p"] > 1000 * TOL["p"]
+
+
+def test_the_gauss_seidel_wiring_is_seen(fleet_runs):
+    """Modelling the plain nbr_varpi_dot wires of auv-fleet-consensus as links (held at the communication point,
+    as in the switching scenario and in Jacobi) is caught: varpi differs by about 1."""
+    r = fleet_runs["consensus"]
+    d = deviations(r, fleet.simulate(float(r.time[-1]), linked_rates=True))
+    print(f"\nrates as links: max |dvarpi| = {d['varpi']:.3f}")
+    assert d["varpi"] > 0.1
+
+
+def test_consensus_formation_fixed_topology(fleet_runs, fleet_refs):
+    r, s = fleet_runs["consensus"], fleet_refs["consensus"]
+    assert (varpis(r).max(1) - varpis(r).min(1))[0] == 3.0
+    tern, other = tern_bands(r), fleet.reference_bands(s)
+    print(f"\nconsensus bands: tern {tern}\n  reference {other}")
+    assert tern["disagreement"] == other["disagreement"]
+    assert np.array_equal(tern["rate"], other["rate"])
+    assert abs(tern["formation_error"] - other["formation_error"]) <= TOL["fe"]
+    assert np.abs(tern["north"] - other["north"]).max() <= TOL["north"]
+    assert other["disagreement"] < 0.7, other
+    assert other["formation_error"] < 0.6, other
+    assert np.abs(other["rate"] - V_LEADER).max() < 0.02, other
+    assert np.abs(other["north"] - V_LEADER).max() < 0.02, other
+
+
+def test_consensus_formation_switching_topology(fleet_runs, fleet_refs):
+    r, s = fleet_runs["switching"], fleet_refs["switching"]
     # Window k = t // 10 >= 1 takes pair (k - 1) mod 5 down; pair 0 is 1 -- 2 (ctrl1.nbr_ok[1]).
     ok = r["ctrl1.nbr_ok[1]"]
     for k, t in enumerate(r.time):
         window_index = int(round(t * 10)) // 100
         down = window_index >= 1 and (window_index - 1) % 5 == 0
         assert ok[k] == (0.0 if down else 1.0), f"t = {t}"
+    assert np.array_equal(ok, s["ok12"])
     assert (r["ctrl1.leader_ok"] == 1.0).all()
-    w = varpis(r)
-    spread = w.max(1) - w.min(1)
-    assert spread[window(r, 20.0)].max() < 1.5, f"disagreement after 20 s: {spread[window(r, 20.0)].max():.3f}"
-    steady = window(r, 60.0, 120.0)
-    for i in range(1, N + 1):
-        rate = r[f"ctrl{i}.varpi_dot"][steady].mean()
-        assert abs(rate - V_LEADER) < 0.03, f"vehicle {i}: mean path rate {rate:.4f}"
+    tern, other = tern_bands(r), fleet.reference_bands(s)
+    print(f"\nswitching bands: tern {tern}\n  reference {other}")
+    assert tern["disagreement"] == other["disagreement"]
+    assert np.array_equal(tern["rate"], other["rate"])
+    assert abs(tern["formation_error"] - other["formation_error"]) <= TOL["fe"]
+    assert np.abs(tern["north"] - other["north"]).max() <= TOL["north"]
+    assert other["disagreement"] < 1.5, other
+    assert np.abs(other["rate"] - V_LEADER).max() < 0.03, other
 
 
 def test_delayed_law_against_the_linear_theory(tmp_path):
