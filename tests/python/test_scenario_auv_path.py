@@ -13,10 +13,13 @@ Asserted:
   u -> u_d (|u_e| < 1e-9 m/s at the end);
 * the path FMU moves at the commanded speed: varpi' speed = U_p, and on the circle p_d stays on the circle;
 * auv-path-circle-current (0.3 m/s current north, no current compensation, controller reading the
-  water-relative velocity): after the 50 s transient the errors stay bounded, |n_e| < 2.0 m (measured
-  1.89 m; the quasi-static balance U_d sin Psi_d = current across the path gives tan(asin(0.3/0.5))/k_n =
-  1.5 m), |tau_e| < 0.35 m (measured 0.31 m), and u_r -> u_d (the surge loop is exact on the water-relative
-  speed);
+  water-relative velocity): the whole 400 s trajectory agrees with the independent re-simulation
+  tests/reference/sf_path_current.py (plant, path and law from their documentation, law held over each 5 ms
+  step): positions and heading within 1e-8 m / rad, n_e, tau_e within 1e-8 m, u_e within 1e-9 m/s (measured
+  9e-11 m, 8e-11 m, 2e-11 m, 1e-11 m/s); n_max = max |n_e| and tau_max = max |tau_e| after 50 s agree to
+  1e-8 m (1.892 m and 0.312 m in both); u_r -> u_d; a 10 % misread k_n moves the vehicle by 0.41 m and is
+  caught. The quasi-static offset tan(asin(0.3/0.5))/k_n = 1.5 m is not asserted: n_e oscillates about
+  it over the lap (the current's direction relative to the path turns), and no tolerance for the peak is derived;
 * the gain condition k_tau > U_d k_n is checked at initialization (k_tau = 0.2: refused naming k_tau and k_n);
 * --plot draws the path and the vehicle.
 """
@@ -24,6 +27,7 @@ Asserted:
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -35,7 +39,7 @@ SCENARIOS = REPO_ROOT / "scenarios"
 STEP = 0.005
 K_U, K_R, K_PSI = 1.0, 3.0, 2.0
 U_D, K_N, RADIUS = 0.5, 0.5, 15.0
-RECORD = ["ctrl.*", "path.varpi*", "path.speed", "path.p_d[*]", "auv.p[*]", "auv.nu*"]
+RECORD = ["ctrl.*", "path.varpi*", "path.speed", "path.p_d[*]", "auv.p[*]", "auv.euler[3]", "auv.nu*"]
 
 
 def run(tmp: Path, name: str, step: float = STEP, params: dict[str, float] | None = None, ok: bool = True,
@@ -113,21 +117,56 @@ def test_path_moves_at_the_commanded_speed(runs):
     assert abs(res["ctrl.U_p"][-1] - res["ctrl.U_d"][-1]) < 1e-4
 
 
-def test_bounded_error_with_current(runs):
+@pytest.fixture(scope="module")
+def reference():
+    sys.path.insert(0, str(REPO_ROOT / "tests" / "reference"))
+    import sf_path_current
+
+    return sf_path_current
+
+
+def current_deviation(res, s) -> dict[str, float]:
+    """Largest deviations of tern's auv-path-circle-current run from the re-simulation s."""
+    assert len(s["t"]) == len(res.time) and np.max(np.abs(s["t"] - res.time)) < 1e-9
+    dev = lambda a, b: float(np.max(np.abs(a - b)))
+    return {
+        "p": max(dev(s["x"], res["auv.p[1]"]), dev(s["y"], res["auv.p[2]"])),
+        "psi": float(np.max(np.abs(np.angle(np.exp(1j * (s["psi"] - res["auv.euler[3]"])))))),
+        "u_e": dev(s["u_e"], res["ctrl.u_e"]),
+        "n_e": dev(s["n_e"], res["ctrl.n_e"]),
+        "tau_e": dev(s["tau_e"], res["ctrl.tau_e"]),
+    }
+
+
+# measured 9e-11 m (p), 1e-11 m/s (u_e), 8e-11 m (n_e), 2e-11 m (tau_e): the RK4 of the plant FMU vs the
+# reference's, both far below their step error; the tolerances leave two decades
+CURRENT_TOL = {"p": 1e-8, "psi": 1e-8, "u_e": 1e-9, "n_e": 1e-8, "tau_e": 1e-8}
+
+
+def test_bounded_error_with_current(runs, reference):
     res = runs["current"]
     t = res.time
+    assert t[-1] >= 399.0, "two laps"
+    s = reference.simulate()
+    dev = current_deviation(res, s)
+    for key, tol in CURRENT_TOL.items():
+        assert dev[key] < tol, f"{key}: tern deviates from tests/reference/sf_path_current.py by {dev[key]:.2e}"
     late = t >= 50.0
     n_max = float(np.max(np.abs(res["ctrl.n_e"][late])))
     tau_max = float(np.max(np.abs(res["ctrl.tau_e"][late])))
-    assert t[-1] >= 399.0, "two laps"
-    assert n_max < 2.0, f"|n_e| up to {n_max:.3f} m in the current"
-    assert tau_max < 0.35, f"|tau_e| up to {tau_max:.3f} m in the current"
-    # the error does not vanish (no current compensation) ...
-    assert n_max > 1.0
-    # ... and the water-relative surge speed converges to u_d
+    n_ref = float(np.max(np.abs(s["n_e"][late])))
+    tau_ref = float(np.max(np.abs(s["tau_e"][late])))
+    assert abs(n_max - n_ref) < 1e-8 and abs(tau_max - tau_ref) < 1e-8, (n_max, n_ref, tau_max, tau_ref)
+    # the error does not vanish (no current compensation): n_max 1.892 m, tau_max 0.312 m in both
+    assert n_ref > 1.0
+    # ... and the water-relative surge speed converges to u_d (the surge loop is exact on u_r)
     assert np.max(np.abs(res["auv.nu_r[1]"][late] - U_D)) < 1e-6
-    # the quasi-static cross-track offset
-    assert abs(n_max - math.tan(math.asin(0.3 / U_D)) / K_N) < 0.5
+
+
+def test_current_misread_gain_is_caught(runs, reference):
+    """A 10 % misread k_n (0.55) moves the trajectory by 0.41 m and n_e by 0.14 m, 1e7 x the tolerance."""
+    dev = current_deviation(runs["current"], reference.simulate(k=reference.misread(k_n=0.55)))
+    assert dev["p"] > 100 * CURRENT_TOL["p"] and dev["n_e"] > 100 * CURRENT_TOL["n_e"], dev
 
 
 def test_gain_condition_is_refused(tmp_path):
