@@ -27,6 +27,7 @@
 //! All `unsafe` code of the export side lives in [`ffi`].
 #![deny(unsafe_code)]
 
+pub mod declare;
 pub mod describe;
 pub mod ffi;
 pub mod fsm;
@@ -38,6 +39,7 @@ pub mod state;
 pub mod ticks;
 pub mod vars;
 
+pub use declare::{AXES, BODY, Var};
 pub use instance::{Fault, Instance};
 pub use log::{Ctx, Logger, Status};
 pub use model_description;
