@@ -130,6 +130,44 @@ fn described<M: Model>() -> Result<(Arc<Table>, String), String> {
     Ok(entry)
 }
 
+/// The `n` equal integer-tick substeps from tick `start` to tick `end` (see [`ticks`]), as
+/// `fmi2DoStep` takes them; [`crate::local::Local`] steps models in tests through the same
+/// function. On a failure, the tick reached (the failed substep's start) and the error.
+pub(crate) fn substeps<M: Model>(
+    model: &mut M,
+    store: &mut Store,
+    ctx: &mut Ctx<'_>,
+    start: i64,
+    end: i64,
+    n: u64,
+) -> Result<(), (i64, ModelError)> {
+    let mut b0 = start;
+    for k in 1..=n {
+        let b1 = ticks::substep_boundary(start, end, k, n);
+        model.step(store, ticks::to_secs(b0), ticks::to_secs(b1 - b0), ctx).map_err(|e| (b0, e))?;
+        b0 = b1;
+    }
+    Ok(())
+}
+
+/// The first Real output (name and value) that is not finite, if any: the check after every
+/// step and feedthrough refresh, a run of consecutive value references at a time.
+pub(crate) fn non_finite_output<'t>(table: &'t Table, store: &Store) -> Option<(&'t str, f64)> {
+    let real = &store.real;
+    if table
+        .real_output_runs()
+        .iter()
+        .all(|r| real[r.clone()].iter().all(|x| x.is_finite()))
+    {
+        return None;
+    }
+    table
+        .real_outputs()
+        .iter()
+        .find(|&&(vr, _)| !real[vr as usize].is_finite())
+        .map(|&(vr, i)| (table.variables()[i].name.as_str(), real[vr as usize]))
+}
+
 impl<M: Model> Instance<M> {
     /// `fmi2Instantiate` after the pointer checks: checks the GUID and builds the instance.
     pub fn new(name: &str, guid: &str, resources: Option<PathBuf>, logger: Logger) -> Result<Self, (Logger, String)> {
@@ -559,30 +597,13 @@ impl<M: Model> Instance<M> {
     }
 
     fn check_outputs_finite(&self, when: &str) -> Result<(), Fault> {
-        let real = &self.core.store.real;
-        if self
-            .table
-            .real_output_runs()
-            .iter()
-            .all(|r| real[r.clone()].iter().all(|x| x.is_finite()))
-        {
-            return Ok(());
+        match non_finite_output(&self.table, &self.core.store) {
+            None => Ok(()),
+            Some((name, x)) => Err(Fault {
+                status: Status::Discard,
+                message: format!("output '{name}' is {x} after {when} at t = {} s", self.time()),
+            }),
         }
-        let &(vr, i) = self
-            .table
-            .real_outputs()
-            .iter()
-            .find(|&&(vr, _)| !real[vr as usize].is_finite())
-            .expect("one is not finite");
-        Err(Fault {
-            status: Status::Discard,
-            message: format!(
-                "output '{}' is {} after {when} at t = {} s",
-                self.table.variables()[i].name,
-                real[vr as usize],
-                self.time()
-            ),
-        })
     }
 
     /// `fmi2DoStep`: from the FMU's time, which must equal `t` to the tick, to exactly
@@ -629,15 +650,10 @@ impl<M: Model> Instance<M> {
                 describe::MAX_SUBSTEPS
             )));
         }
-        let mut b0 = start;
-        for k in 1..=n {
-            let b1 = ticks::substep_boundary(start, end, k, n);
-            let (mut ctx, model, store) = self.ctx();
-            if let Err(e) = model.step(store, ticks::to_secs(b0), ticks::to_secs(b1 - b0), &mut ctx) {
-                self.core.time = b0;
-                return Err(e.into());
-            }
-            b0 = b1;
+        let (mut ctx, model, store) = self.ctx();
+        if let Err((reached, e)) = substeps(model, store, &mut ctx, start, end, n) {
+            self.core.time = reached;
+            return Err(e.into());
         }
         self.core.time = end;
         self.core.model.outputs(&mut self.core.store, ticks::to_secs(end));

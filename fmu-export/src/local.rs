@@ -1,9 +1,12 @@
 //! Running a [`Model`] in-process, without the C API: for unit tests of models and for
 //! closed loops of several models stepped together in Rust tests.
 //!
-//! It does what the export layer does around a model (start values, initialization,
-//! substeps no longer than [`Model::max_step`], outputs after each step) but none of the
-//! FMI state checks: tests that need those go through the C functions.
+//! It does what the export layer does around a model, through the same code: start values,
+//! initialization, the integer-tick substeps of `fmi2DoStep` (equal, no longer than
+//! [`Model::max_step`], ending exactly at the communication point), outputs after each step
+//! and the refusal of a non-finite output (`ModelError::Discard`, as `fmi2DoStep` answers
+//! `fmi2Discard`). It does none of the FMI state checks: tests that need those go through the
+//! C functions.
 
 use crate::model_description::Causality;
 use crate::{Ctx, Kind, Logger, Model, ModelError, Store, Table};
@@ -19,8 +22,10 @@ pub struct Local<M: Model> {
     pub table: Table,
     /// Its logger (messages are kept in `logger.recent`).
     pub logger: Logger,
-    /// Current time [s].
+    /// Current time [s] (the tick count's value).
     pub time: f64,
+    /// Current time in ticks ([`crate::ticks`]).
+    ticks: i64,
 }
 
 impl<M: Model> Local<M> {
@@ -44,34 +49,38 @@ impl<M: Model> Local<M> {
             table,
             logger,
             time: 0.0,
+            ticks: 0,
         })
     }
 
-    /// Advances by `h` seconds in equal substeps no longer than the model's maximum step,
-    /// then computes the outputs.
+    /// Advances by `h` seconds as `fmi2DoStep` does (the same integer-tick substeps, no longer
+    /// than the model's maximum step), then computes the outputs and refuses a non-finite one.
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        let max = self.model.max_step(&self.store);
-        let n = if max.is_finite() && max > 0.0 {
-            (h / max * (1.0 - 1e-12)).ceil().max(1.0) as usize
-        } else {
-            1
-        };
-        let dt = h / n as f64;
-        for k in 0..n {
-            let t = self.time + k as f64 * dt;
-            self.model.step(
-                &mut self.store,
-                t,
-                dt,
-                &mut Ctx {
-                    logger: &mut self.logger,
-                    resources: None,
-                },
-            )?;
+        let start = self.ticks;
+        let end = crate::ticks::from_secs(self.time + h).map_err(ModelError::Error)?;
+        if end <= start {
+            return Err(ModelError::Error(format!("step h = {h} s is shorter than one tick")));
         }
-        self.time += h;
+        let n = crate::ticks::substeps(start, end, self.model.max_step(&self.store));
+        let mut ctx = Ctx {
+            logger: &mut self.logger,
+            resources: None,
+        };
+        if let Err((reached, e)) = crate::instance::substeps(&mut self.model, &mut self.store, &mut ctx, start, end, n) {
+            self.ticks = reached;
+            self.time = crate::ticks::to_secs(reached);
+            return Err(e);
+        }
+        self.ticks = end;
+        self.time = crate::ticks::to_secs(end);
         self.model.outputs(&mut self.store, self.time);
-        Ok(())
+        match crate::instance::non_finite_output(&self.table, &self.store) {
+            None => Ok(()),
+            Some((name, x)) => Err(ModelError::Discard(format!(
+                "output '{name}' is {x} after the step to t = {} s",
+                self.time
+            ))),
+        }
     }
 
     /// Tells the model that tunable parameters changed in `store` (as `fmi2SetReal` on a

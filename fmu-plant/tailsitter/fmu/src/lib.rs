@@ -1,5 +1,0 @@
-//! The `tailsitter` FMU binary. This crate holds nothing but the export: the model lives
-//! in the `tailsitter` crate, the C API in `fmu-export`.
-#![deny(unsafe_code)]
-
-fmu_export::export_fmu!(tailsitter::Tailsitter);
