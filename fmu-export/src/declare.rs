@@ -43,7 +43,8 @@
 //!   and `{label}` (the `labels` option's entry for the element);
 //! - options: `unit "m/s"`, `min x`, `max x`, `feeds &["p", "v[3]"]` (inputs the output
 //!   depends on directly: a name stands for the input of that name or every element of that
-//!   array, in the order given), `labels &["w", "x", "y", "z"]`;
+//!   array, in the order given; `{i}`, `{j}` as in descriptions, so `feeds &["u[{i}]"]` makes
+//!   element i depend on `u[i]` only), `labels &["w", "x", "y", "z"]`;
 //! - `use [P = 100, V = 103] block.inputs();` places the variables of a shared block (any
 //!   `IntoIterator<Item = Variable>`) at that point of the table and declares its value
 //!   references.
@@ -395,7 +396,14 @@ impl Decl {
             v.unit = self.unit;
             v.min = self.min;
             v.max = self.max;
-            v.depends_on = self.feeds.iter().map(|s| (*s).to_owned()).collect();
+            v.depends_on = self
+                .feeds
+                .iter()
+                .map(|s| {
+                    s.replace("{i}", &(i + 1).to_string())
+                        .replace("{j}", &(j + 1).to_string())
+                })
+                .collect();
             out.push(v);
         }
         Ok(out)

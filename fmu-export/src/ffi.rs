@@ -638,8 +638,63 @@ pub unsafe fn get_status<M: Model, T>(
     }
 }
 
-/// Emits every `fmi2*` C symbol of FMI 2.0 for a [`Model`] type. Invoke it once, in a
-/// crate of type `cdylib` that holds nothing else.
+/// The texts [`describe_text`] hands out, built once per library.
+#[derive(Debug)]
+pub struct DescribeTexts([CString; 3]);
+
+/// The signature of `ternDescribe`, the one symbol of a Tern FMU binary that FMI does not
+/// define: `ternDescribe(DESCRIBE_XML)` is the library's modelDescription.xml,
+/// `ternDescribe(DESCRIBE_DOCUMENTATION)` its documentation/index.html,
+/// `ternDescribe(DESCRIBE_IDENTIFIER)` its modelIdentifier; null when the model's description
+/// fails (then `ternDescribe(DESCRIBE_ERROR)` says why) or for any other `what`. The texts
+/// live as long as the library. `fmu-pack` packs a built library with them, so the XML in
+/// a `.fmu` is the one its binary was built with and the packer needs no list of models.
+pub type DescribeFn = extern "C" fn(what: c_int) -> *const c_char;
+/// `ternDescribe` argument: modelDescription.xml.
+pub const DESCRIBE_XML: c_int = 0;
+/// `ternDescribe` argument: documentation/index.html.
+pub const DESCRIBE_DOCUMENTATION: c_int = 1;
+/// `ternDescribe` argument: the modelIdentifier.
+pub const DESCRIBE_IDENTIFIER: c_int = 2;
+/// `ternDescribe` argument: why the description failed (null when it did not).
+pub const DESCRIBE_ERROR: c_int = 3;
+
+/// `ternDescribe` of model `M`, its texts kept in `cell`.
+pub fn describe_text<M: Model>(cell: &std::sync::OnceLock<DescribeTexts>, what: c_int) -> *const c_char {
+    let texts = cell.get_or_init(|| {
+        let built = std::panic::catch_unwind(|| -> Result<[String; 2], String> {
+            Ok([
+                crate::describe::describe::<M>()?.xml,
+                crate::describe::documentation_html::<M>()?,
+            ])
+        });
+        let c = |s: String| CString::new(s.replace('\0', " ")).unwrap_or_default();
+        let id = c(M::info().identifier.to_owned());
+        match built {
+            Ok(Ok([xml, doc])) => DescribeTexts([c(xml), c(doc), id]),
+            Ok(Err(e)) => DescribeTexts([CString::default(), c(e), id]),
+            Err(_) => DescribeTexts([
+                CString::default(),
+                c("the model panicked while describing itself".into()),
+                id,
+            ]),
+        }
+    });
+    let [xml, doc, id] = &texts.0;
+    let ok = !xml.is_empty();
+    match what {
+        DESCRIBE_XML if ok => xml.as_ptr(),
+        DESCRIBE_DOCUMENTATION if ok => doc.as_ptr(),
+        DESCRIBE_IDENTIFIER => id.as_ptr(),
+        DESCRIBE_ERROR if !ok => doc.as_ptr(),
+        _ => std::ptr::null(),
+    }
+}
+
+/// Emits every `fmi2*` C symbol of FMI 2.0 for a [`Model`] type, and `ternDescribe`
+/// ([`DescribeFn`]). Invoke it once, in the model folder's `fmu.rs`: an `[[example]]` target of
+/// type `cdylib` named as the modelIdentifier, which holds nothing else (README, "Adding a
+/// model").
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -976,6 +1031,15 @@ macro_rules! export_fmu {
                 let _: t::GetIntegerStatusFn = fmi2GetBooleanStatus;
                 let _: t::GetStringStatusFn = fmi2GetStringStatus;
             };
+
+            /// Not part of FMI: what the packer reads from the built library (see
+            /// [`describe_text`](f::describe_text)).
+            #[unsafe(no_mangle)]
+            pub extern "C" fn ternDescribe(what: c_int) -> *const c_char {
+                static TEXTS: std::sync::OnceLock<f::DescribeTexts> = std::sync::OnceLock::new();
+                f::describe_text::<M>(&TEXTS, what)
+            }
+            const _: f::DescribeFn = ternDescribe;
         }
     };
 }

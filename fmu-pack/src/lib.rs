@@ -1,93 +1,117 @@
-//! Packaging of every FMU in the workspace into `dist/fmu/<modelIdentifier>.fmu`.
+//! Packaging of every FMU binary of the workspace into `dist/fmu/<modelIdentifier>.fmu`.
 //!
-//! Each `.fmu` holds `modelDescription.xml`, `binaries/linux64/<id>.so`,
-//! `binaries/win64/<id>.dll` (when the Windows build exists) and
-//! `documentation/index.html`, all generated from the model's variable table. The zip is
+//! The packer holds no list of models: it loads each built `lib<id>.so` (the `[[example]]`
+//! cdylib of a model's folder) and asks it, through its `ternDescribe` symbol, for its
+//! modelDescription.xml and documentation page ([`fmu_export::ffi::DescribeFn`]), so the XML
+//! of a `.fmu` is the one its binary was built with. Each `.fmu` holds
+//! `modelDescription.xml`, `binaries/linux64/<id>.so`, `binaries/win64/<id>.dll` (when the
+//! Windows build exists) and `documentation/index.html`. The zip is
 //! deterministic: entries in a fixed order, fixed timestamps and permissions, so two
 //! builds of the same sources give identical bytes.
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use fmu_export::Model;
-use fmu_export::describe::{self, Described};
+mod library;
 
-/// One FMU of the workspace.
-#[derive(Debug, Clone, Copy)]
+/// One built FMU binary and what it says about itself (`ternDescribe`).
+#[derive(Debug, Clone)]
 pub struct Entry {
     /// The modelIdentifier.
-    pub identifier: &'static str,
-    /// The library name of the `cdylib` crate that exports the model.
-    pub cdylib: &'static str,
-    /// The model's description (XML, GUID, table).
-    pub describe: fn() -> Result<Described, String>,
-    /// The documentation page.
-    pub documentation: fn() -> Result<String, String>,
+    pub identifier: String,
+    /// modelDescription.xml, as the binary generates it.
+    pub xml: String,
+    /// documentation/index.html.
+    pub documentation: String,
 }
 
-fn entry<M: Model>(cdylib: &'static str) -> Entry {
-    Entry {
-        identifier: M::info().identifier,
-        cdylib,
-        describe: describe::describe::<M>,
-        documentation: describe::documentation_html::<M>,
+/// The FMU binaries in `dir`: every `lib<id>.so` that exports `ternDescribe` (cargo's
+/// hashed copies `lib<id>-<hash>.so` are skipped), sorted by identifier. A library whose
+/// file name is not its modelIdentifier, or whose model cannot describe itself, is an error.
+pub fn discover(dir: &Path) -> Result<Vec<Entry>, String> {
+    let read = std::fs::read_dir(dir).map_err(|e| format!("{}: {e} (run scripts/build-fmus)", dir.display()))?;
+    let mut libs: Vec<PathBuf> = read
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            name.starts_with("lib") && name.ends_with(".so") && !name.contains('-')
+        })
+        .collect();
+    libs.sort();
+    let mut out = Vec::new();
+    for so in libs {
+        let Some(d) = library::describe(&so)? else { continue };
+        let stem = so.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+        if stem.strip_prefix("lib") != Some(d.identifier.as_str()) {
+            return Err(format!(
+                "{}: the library of modelIdentifier '{}' must be named lib{}.so (the example target's name)",
+                so.display(),
+                d.identifier,
+                d.identifier
+            ));
+        }
+        out.push(d);
     }
+    if out.is_empty() {
+        return Err(format!(
+            "{}: no FMU binary (lib<id>.so exporting ternDescribe)",
+            dir.display()
+        ));
+    }
+    Ok(out)
 }
 
-/// Every FMU of the workspace. A new model adds one line here.
-pub fn all() -> Vec<Entry> {
-    vec![
-        entry::<multirotor::Multirotor>("multirotor_fmu"),
-        entry::<linear::Linear>("linear_fmu"),
-        entry::<vanderpol::VanDerPol>("vanderpol_fmu"),
-        entry::<reference::Reference>("reference_fmu"),
-        entry::<geometric::Geometric>("geometric_fmu"),
-        entry::<exponential_ft::ExponentialFt>("exponential_ft_fmu"),
-        entry::<finite_time::FiniteTime>("finite_time_fmu"),
-        entry::<hybrid_adaptive::HybridAdaptive>("hybrid_adaptive_fmu"),
-        entry::<tailsitter::Tailsitter>("tailsitter_fmu"),
-        entry::<tailsitter_geometric::TailsitterGeometric>("tailsitter_geometric_fmu"),
-        entry::<figure_eight::FigureEight>("figure_eight_fmu"),
-        entry::<hierarchical::Hierarchical>("hierarchical_fmu"),
-        entry::<wrench_estimator::WrenchEstimator>("wrench_estimator_fmu"),
-        entry::<passivity::Passivity>("passivity_fmu"),
-        entry::<auv6::Auv6>("auv6_fmu"),
-        entry::<auv5::Auv5Plant>("auv5_fmu"),
-        entry::<auv3::Auv3>("auv3_fmu"),
-        entry::<guidance_path::PathModel>("path_fmu"),
-        entry::<sf_path_following::SfPath>("sf_path_fmu"),
-        entry::<consensus_formation::Consensus>("consensus_fmu"),
-        entry::<leader_follower::LeaderFollower>("leader_follower_fmu"),
-        entry::<line_tracking::LineTracking>("line_tracking_fmu"),
-        entry::<depth_heading::DepthHeading>("depth_heading_fmu"),
-        entry::<nn_path_following::NnPath3d>("nn_path3d_fmu"),
-    ]
+/// Checks what a packed FMU promises: its XML names its identifier, and the documentation
+/// page carries the GUID and documents every variable.
+pub fn check_entry(e: &Entry) -> Result<(), String> {
+    let md = fmu_export::model_description::ModelDescription::from_xml(&e.xml)
+        .map_err(|err| format!("{}: modelDescription.xml does not parse: {err}", e.identifier))?;
+    if !e.xml.contains(&format!("modelIdentifier=\"{}\"", e.identifier)) {
+        return Err(format!(
+            "{}: modelDescription.xml has another modelIdentifier",
+            e.identifier
+        ));
+    }
+    if !e.documentation.contains(&md.guid) {
+        return Err(format!(
+            "{}: the documentation page lacks the GUID {}",
+            e.identifier, md.guid
+        ));
+    }
+    for v in &md.model_variables {
+        if !e.documentation.contains(&format!("<code>{}</code>", v.name)) {
+            return Err(format!("{}: variable {} is not documented", e.identifier, v.name));
+        }
+    }
+    Ok(())
 }
 
 /// Where the built libraries are.
 #[derive(Debug, Clone)]
 pub struct Binaries {
-    /// `target/release` (Linux `.so`).
+    /// `target/release/examples` (Linux `lib<id>.so`).
     pub linux64: PathBuf,
-    /// `target/x86_64-pc-windows-gnu/release` (Windows `.dll`), if built.
+    /// `target/x86_64-pc-windows-gnu/win64/examples` (Windows `<id>.dll`), if built.
     pub win64: Option<PathBuf>,
 }
 
 /// The files of one FMU, in archive order.
 pub fn files(e: &Entry, bins: &Binaries) -> Result<Vec<(String, Vec<u8>)>, String> {
-    let d = (e.describe)()?;
-    let mut files = vec![("modelDescription.xml".to_owned(), d.xml.into_bytes())];
-    let so = bins.linux64.join(format!("lib{}.so", e.cdylib));
+    let mut files = vec![("modelDescription.xml".to_owned(), e.xml.clone().into_bytes())];
+    let so = bins.linux64.join(format!("lib{}.so", e.identifier));
     let so_bytes =
         std::fs::read(&so).map_err(|err| format!("{}: {err} (run cargo build --release first)", so.display()))?;
     files.push((format!("binaries/linux64/{}.so", e.identifier), so_bytes));
     if let Some(w) = &bins.win64 {
-        let dll = w.join(format!("{}.dll", e.cdylib));
+        let dll = w.join(format!("{}.dll", e.identifier));
         let b = std::fs::read(&dll).map_err(|err| format!("{}: {err}", dll.display()))?;
         files.push((format!("binaries/win64/{}.dll", e.identifier), b));
     }
-    files.push(("documentation/index.html".to_owned(), (e.documentation)()?.into_bytes()));
+    files.push((
+        "documentation/index.html".to_owned(),
+        e.documentation.clone().into_bytes(),
+    ));
     Ok(files)
 }
 
@@ -153,16 +177,15 @@ pub fn pack_scenario(ssd: &Path, fmu_dir: &Path) -> Result<PathBuf, String> {
 
 /// Compares (or with `write`, updates) `modelDescription/snapshots/<id>.xml` against the
 /// generated XML; returns the identifiers that differ.
-pub fn check_snapshots(dir: &Path, write: bool) -> Result<Vec<String>, String> {
+pub fn check_snapshots(entries: &[Entry], dir: &Path, write: bool) -> Result<Vec<String>, String> {
     let mut differ = Vec::new();
-    for e in all() {
-        let xml = (e.describe)()?.xml;
+    for e in entries {
         let path = dir.join(format!("{}.xml", e.identifier));
         let old = std::fs::read_to_string(&path).unwrap_or_default();
-        if old != xml {
-            differ.push(e.identifier.to_owned());
+        if old != e.xml {
+            differ.push(e.identifier.clone());
             if write {
-                std::fs::write(&path, &xml).map_err(|err| format!("{}: {err}", path.display()))?;
+                std::fs::write(&path, &e.xml).map_err(|err| format!("{}: {err}", path.display()))?;
             }
         }
     }
@@ -172,20 +195,6 @@ pub fn check_snapshots(dir: &Path, write: bool) -> Result<Vec<String>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn snapshots() -> PathBuf {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/snapshots")
-    }
-
-    #[test]
-    fn committed_snapshots_match_generated_xml() {
-        let differ = check_snapshots(&snapshots(), false).unwrap();
-        assert!(
-            differ.is_empty(),
-            "modelDescription.xml of {differ:?} differs from modelDescription/snapshots/: the interface \
-             changed; review it and run `scripts/build-fmus --update-snapshots`"
-        );
-    }
 
     #[test]
     fn zip_is_deterministic_and_readable() {
@@ -201,23 +210,5 @@ mod tests {
         let mut s = String::new();
         std::io::Read::read_to_string(&mut z.by_name("a.txt").unwrap(), &mut s).unwrap();
         assert_eq!(s, "hello");
-    }
-
-    #[test]
-    fn every_model_describes_and_documents_itself() {
-        for e in all() {
-            let d = (e.describe)().unwrap();
-            assert!(d.xml.contains(&format!("modelIdentifier=\"{}\"", e.identifier)));
-            let doc = (e.documentation)().unwrap();
-            assert!(doc.contains(&d.guid));
-            // every variable of the table is documented
-            for v in d.table.variables() {
-                assert!(
-                    doc.contains(&format!("<code>{}</code>", v.name)),
-                    "{} undocumented",
-                    v.name
-                );
-            }
-        }
     }
 }

@@ -1,4 +1,5 @@
-//! `fmu-pack`: writes `dist/fmu/<id>.fmu` for every FMU (used by `scripts/build-fmus`).
+//! `fmu-pack`: writes `dist/fmu/<id>.fmu` for every FMU binary it finds in `--linux64 DIR`
+//! (used by `scripts/build-fmus`).
 #![forbid(unsafe_code)]
 
 use std::path::PathBuf;
@@ -7,7 +8,7 @@ use std::process::ExitCode;
 const USAGE: &str = "usage: fmu-pack [--linux64 DIR] [--win64 DIR] [--out DIR] [--snapshots DIR] [--update-snapshots] [--scenarios DIR]";
 
 fn main() -> ExitCode {
-    let mut linux64 = PathBuf::from("target/release");
+    let mut linux64 = PathBuf::from("target/release/examples");
     let mut win64 = None;
     let mut out = PathBuf::from("dist/fmu");
     let mut snapshots = PathBuf::from("modelDescription/snapshots");
@@ -37,10 +38,22 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     }
+    let entries = match fmu_pack::discover(&linux64) {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
     let bins = fmu_pack::Binaries { linux64, win64 };
     let mut ok = true;
-    for e in fmu_pack::all() {
-        match fmu_pack::pack(&e, &bins, &out) {
+    for e in &entries {
+        if let Err(err) = fmu_pack::check_entry(e) {
+            eprintln!("fmu-pack: {err}");
+            ok = false;
+            continue;
+        }
+        match fmu_pack::pack(e, &bins, &out) {
             Ok(p) => println!(
                 "fmu-pack: wrote {}{}",
                 p.display(),
@@ -72,7 +85,7 @@ fn main() -> ExitCode {
             }
         }
     }
-    match fmu_pack::check_snapshots(&snapshots, update) {
+    match fmu_pack::check_snapshots(&entries, &snapshots, update) {
         Ok(d) if d.is_empty() => {}
         Ok(d) if update => println!("fmu-pack: updated snapshots of {}", d.join(", ")),
         Ok(d) => {

@@ -24,7 +24,7 @@ a~' = -(f' R e3 + f R (Omega x e3))/m - v_d''; W' = m (zeta (a~' + alpha a~) + l
 Gains: the slides print none (their figures are missing). The values (alpha, zeta, lambda, L, p) are the
 FMU's documented defaults ("project's choice" in docs/paper-parameters.md), passed by the caller.
 
-Discretisation of the dynamic extension, as the FMU documents it (fmu-controller/exponential-ft doc.rs):
+Discretisation of the dynamic extension, as the FMU documents it (fmu-controller/exponential_ft doc.rs):
 f' = c(s) - r f with r = alpha + zeta and c extended to first order over the step, c(s) = c0 + c1 s,
 c1 = f'' + r f' (f'' = -alpha f' + (R e3)' . W + R e3 . W'), solved exactly:
 f(t + h) = f + f' E/r + c1 (h - E/r)/r, E = 1 - exp(-r h). f(0) = m (g e3 - a_d(0)) . R(0) e3.

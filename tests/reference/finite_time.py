@@ -22,7 +22,7 @@ w = d/dt s_K = sum_i K_i ((Q^T e_i) x omega) x e_i (from Q' = Q hat(omega)), z_K
 the usual precedence, (J Omega) x z_K. The thrust magnitude is not printed either (m u = f r3 holds only on
 the thrust axis): f = m u . R e3.
 
-Regularisation, a project choice the FMU documents (fmu-controller/finite-time doc.rs), reproduced
+Regularisation, a project choice the FMU documents (fmu-controller/finite_time doc.rs), reproduced
 because the scenario flies it: the norms b~^T b~, sigma^T P sigma and s_K^T s_K carry + eps^2
 (eps_b = eps_sigma = eps_s = 1e-3 by default; ``eps=0`` is the seed's law).
 

@@ -15,7 +15,7 @@ Seed 003 (/work/shared/seeds/003_*.txt, sec. 4.1 "Leader-follower formation"):
 * adaptive control: z1 = u - alpha_u, z2 = r - alpha_r,
           tau = -diag(k6, k7) z + cross terms + W_hat^T S(Z),  W_hat_i' = -Gamma_i (S(Z) z_i + sigma_i W_hat_i).
 
-Where the FMU's documentation (fmu-controller/leader-follower, doc.rs) departs from the seed, the FMU is
+Where the FMU's documentation (fmu-controller/leader_follower, doc.rs) departs from the seed, the FMU is
 followed and the departure is stated:
 
 * the sign of k5: the seed prints u_f = -k5 (rho - delta) + U cos chi, which with the seed's own rho' gives

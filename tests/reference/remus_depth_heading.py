@@ -3,7 +3,7 @@
 
 The law is not from a seed: the depth_heading FMU documents it as a successive-loop autopilot in the
 style of Fossen (Handbook of Marine Craft Hydrodynamics and Motion Control, 2021) and remus100.py, and
-that documentation (fmu-controller/depth-heading, doc.rs, "Equations", "Set-points") is what is
+that documentation (fmu-controller/depth_heading, doc.rs, "Equations", "Set-points") is what is
 transcribed here:
 
     depth:   e_z = z - z_ref,  theta_c = sat(kp_z e_z + ki_z I_z, +-theta_max)

@@ -14,7 +14,7 @@ climb phi], phi = w/sqrt(R^2 + climb^2), th = phase0 + phi (clockwise), w the ar
 the FMU's RK4 over a step with U_p held is exact: varpi_{k+1} = varpi_k + h U_p,k. t, n, b, kappa, torsion
 from p', p'', p''' by the documented Serret-Frenet formulas.
 
-The law (seed 003 sec. 3.3; fmu-controller/nn-path-following, doc.rs) as documented:
+The law (seed 003 sec. 3.3; fmu-controller/nn_path3d, doc.rs) as documented:
 
 * Serret-Frenet errors l_n = n.(p - p_d), l_b = b.(p - p_d), s_1 = t.(p - p_d); v = R nu1, a = R (nu1' + nu2 x nu1);
   psi_e = atan2(n.v, t.v), theta_e = -asin(b.v / V_t) (the first column of the seed's R_W^SF); their rates

@@ -8,7 +8,7 @@ re-written from the FMUs' documentation alone (numpy + scipy, no project code, n
       m33 r' = (m11 - m22) u_r v_r - d33 r + N,   [x', y'] = R(psi) [u_r, v_r] + v_c,  psi' = r;
 * path (fmu-controller/path doc.rs): clockwise circle p_d = R [cos th, sin th], th = varpi / R, speed 1,
   psi_p = th + pi/2, kappa_h = 1/R, dkappa_h = 0; varpi' = U_p with U_p held over a step (exact: varpi += U_p h);
-* law (fmu-controller/sf-path-following law.rs / doc.rs, transcribed from the documented formulas):
+* law (fmu-controller/sf_path law.rs / doc.rs, transcribed from the documented formulas):
   [tau_e, n_e] = R(psi_p)^T (p - p_d), beta_d = atan(v/u_d), U_d = sqrt(u_d^2 + v^2), U_p = U_d + k_tau tau_e,
   Psi_d = -atan(k_n n_e), X = m11(-k_u u_e) - m22 v r + d11 u, and N from
   (1 + b) r' = -k_R Omega_e - k_Psi Psi_e + r_p' - a + Psi_d'' (beta_d'' = a + b r', |1 + b| floored at 0.05),

@@ -17,7 +17,7 @@
 //! between vehicles, and the path-following law uses exactly the rate the path parameter moves
 //! with.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `consensus-formation-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -10,7 +10,7 @@
 //! SI units. See [`law`] for the equations, [`schedule`] for the set-point schedule.
 //!
 //! The integrators are the FMU's state (explicit Euler over each communication step, with the
-//! errors at the step's start). The crate `depth-heading-fmu` exports it.
+//! errors at the step's start). its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

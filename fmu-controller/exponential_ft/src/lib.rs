@@ -15,7 +15,7 @@
 //! (no direct feedthrough), saved and restored with the FMU state; every other output is
 //! direct feedthrough.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `exponential-ft-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

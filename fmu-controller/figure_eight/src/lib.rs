@@ -7,7 +7,7 @@
 //! `j_d`, `s_d`), so it drives any controller of the project that reads them; it was written
 //! for the aggressive tail-sitter scenario (seed 000).
 //!
-//! Stateless; FFI-free (`#![forbid(unsafe_code)]`); `figure-eight-fmu` exports it.
+//! Stateless; FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -13,7 +13,7 @@
 //! inputs `f`, `tau[i]`, `w_cmd[i]` plus diagnostics. The controller is stateless and every
 //! output is direct feedthrough.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `finite-time-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

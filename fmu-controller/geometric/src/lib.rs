@@ -12,7 +12,7 @@
 //! plant's allocation matrix), plus diagnostics. The controller is stateless and every output
 //! is direct feedthrough.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `geometric-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -27,7 +27,7 @@
 //!
 //! The RPY core (outer loop, differentiator, errors, the FMU model [`RpyController`]) is shared
 //! with the passivity-based controller (crate `passivity`), which supplies its own
-//! [`law::InnerLaw`]. FFI-free (`#![forbid(unsafe_code)]`); the crate `hierarchical-fmu` exports it.
+//! [`law::InnerLaw`]. FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 pub mod differentiator;

@@ -11,7 +11,7 @@
 //! communication step, and serialized with the FMU state. See [`law`] for the equations, [`ad`]
 //! for the exact derivatives.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `hybrid-adaptive-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 pub mod ad;

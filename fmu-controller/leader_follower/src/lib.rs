@@ -10,7 +10,7 @@
 //! `Z = [u, v, r, alpha_u', alpha_r']`, the derivatives from dirty-derivative filters (so no leader
 //! accelerations are needed).
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `leader-follower-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -9,7 +9,7 @@
 //!
 //! The gain conditions `k_theta < d33 / (3 m11 u_c)` and `k_psi < d22 / (3 m11 u_c)` of the seed
 //! are checked at initialization (`fmi2Error` naming the parameter and the bound). Stateless; every
-//! output is direct feedthrough. The crate `line-tracking-fmu` exports it.
+//! output is direct feedthrough. its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -13,7 +13,7 @@
 //!   feed-forward ([`law::Surge`]).
 //!
 //! The NN weights and the speed integral are the controller's state (saved with the FMU state).
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `nn-path-following-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

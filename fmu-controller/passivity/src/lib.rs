@@ -23,7 +23,7 @@
 //! `M v_eta' + (C + D_o) v_eta + K_o e_eta = tau_e - tau_e_hat`, passive from the torque
 //! estimation error to `v_eta`; at hover, per axis, `e'' + (sigma + D/M) e' + (sigma D + K)/M e = 0`.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `passivity-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -18,7 +18,7 @@
 //! | 4 | minimum-snap septic spline through `waypoints` | [`minsnap`] |
 //!
 //! The model has no state: `step` does nothing and the outputs at time `t` are computed in
-//! `outputs` from `t` alone. FFI-free (`#![forbid(unsafe_code)]`); `reference-fmu` exports it.
+//! `outputs` from `t` alone. FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

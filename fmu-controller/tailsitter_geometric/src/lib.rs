@@ -14,7 +14,7 @@
 //! (`p_d`, `v_d`, `a_d`, `j_d`, `s_d`); outputs are the plant's inputs `f[i]`, `tau`, plus
 //! diagnostics. Stateless: every output is direct feedthrough.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `tailsitter-geometric-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

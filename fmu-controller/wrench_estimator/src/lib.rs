@@ -47,7 +47,7 @@
 //! fed back). `q(0)` need not be zero (the seed assumes the estimation starts at rest): the first
 //! sample is the reference, and the estimate starts at 0.
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `wrench-estimator-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -13,7 +13,7 @@
 //!
 //! `data_set` 0: diagonal `M`, `D` from the parameters (the formation-paper set by default);
 //! 1: CyberShip II with its full nonlinear damping (`marine::reduced::Ship3`). RK4 with substeps
-//! of at most `h_max`. The crate `auv3-fmu` exports it.
+//! of at most `h_max`. its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

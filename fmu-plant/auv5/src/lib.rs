@@ -18,7 +18,7 @@
 //! the water (the state) and the kinematics add `v_c`; the velocity outputs are over ground.
 //!
 //! Default data: the REMUS 100 diagonal (`marine::reduced::Auv5::remus100`). RK4 with substeps of
-//! at most `h_max`. The crate `auv5-fmu` exports it.
+//! at most `h_max`. its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -15,7 +15,7 @@
 //! inputs `v_c[i]`. Integrator: RK4 on `(p, q, nu, n, delta_r, delta_s)` with the quaternion
 //! renormalised after every substep of at most `h_max`.
 //!
-//! The physics lives in the FFI-free `marine` crate; the crate `auv6-fmu` exports this model.
+//! The physics lives in the FFI-free `marine` crate; the crate its `fmu.rs` (the cdylib example target) exports this model.
 #![forbid(unsafe_code)]
 
 mod doc;

@@ -15,7 +15,7 @@
 //! speed commands `w_cmd[i]` through first-order motors and the allocation matrix of the
 //! frame). Optional ground and ceiling effect scale the thrust.
 //!
-//! The model is FFI-free (`#![forbid(unsafe_code)]`); the crate `multirotor-fmu` exports it.
+//! The model is FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;

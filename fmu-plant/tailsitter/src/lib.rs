@@ -22,7 +22,7 @@
 //! most `delta_max`, [`limits`]); an optional flat-plate aerodynamic force ([`aero`]) models
 //! cruise flight. Dynamics: [`plant_physics::RigidBody`] (RKMK4 on SO(3)).
 //!
-//! FFI-free (`#![forbid(unsafe_code)]`); the crate `tailsitter-fmu` exports it.
+//! FFI-free (`#![forbid(unsafe_code)]`); its `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 pub mod aero;
