@@ -10,20 +10,13 @@
 use fmu_export::state::StateError;
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable};
 
-/// Value references.
-pub mod vr {
-    /// Gain.
-    pub const K: u32 = 0;
-    /// Offset.
-    pub const C: u32 = 1;
-    /// Initial integrator state.
-    pub const X0: u32 = 2;
-    /// Input.
-    pub const U: u32 = 3;
-    /// Feedthrough output.
-    pub const Y: u32 = 4;
-    /// Integrator output.
-    pub const X: u32 = 5;
+fmu_export::variables! {
+    K = 0: tunable Real "k" = 1.0, "Gain of y = k u + c";
+    C = 1: tunable Real "c" = 0.0, "Offset of y = k u + c";
+    X0 = 2: parameter Real "x0" = 0.0, "Initial value of the integrator";
+    U = 3: input Real "u" = 0.0, "Input";
+    Y = 4: output Real "y", "k u + c", feeds &["u"];
+    X = 5: output Real "x", "Integral of u";
 }
 
 /// The model: the integrator state.
@@ -48,15 +41,7 @@ impl Model for Linear {
     }
 
     fn variables() -> Vec<Variable> {
-        use vr::*;
-        vec![
-            Variable::tunable(K, "k", "Gain of y = k u + c", 1.0),
-            Variable::tunable(C, "c", "Offset of y = k u + c", 0.0),
-            Variable::parameter(X0, "x0", "Initial value of the integrator", 0.0),
-            Variable::input(U, "u", "Input", 0.0),
-            Variable::output(Y, "y", "k u + c").feedthrough(&["u"]),
-            Variable::output(X, "x", "Integral of u"),
-        ]
+        table()
     }
 
     fn new(store: &Store) -> Self {

@@ -11,20 +11,13 @@
 use fmu_export::state::StateError;
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable};
 
-/// Value references.
-pub mod vr {
-    /// Damping parameter.
-    pub const MU: u32 = 0;
-    /// Initial x1.
-    pub const X1_0: u32 = 1;
-    /// Initial x2.
-    pub const X2_0: u32 = 2;
-    /// Longest internal RK4 step.
-    pub const H_MAX: u32 = 3;
-    /// Output x1.
-    pub const X1: u32 = 4;
-    /// Output x2 = x1'.
-    pub const X2: u32 = 5;
+fmu_export::variables! {
+    MU = 0: parameter Real "mu" = 1.0, "Damping of x2' = mu (1 - x1^2) x2 - x1";
+    X1_0 = 1: parameter Real "x1_0" = 2.0, "Initial value of x1";
+    X2_0 = 2: parameter Real "x2_0" = 0.0, "Initial value of x2";
+    H_MAX = 3: parameter Real "h_max" = 1e-3, "Longest internal RK4 step", unit "s";
+    X1 = 4: output Real "x1", "Position-like state x1";
+    X2 = 5: output Real "x2", "Velocity-like state x2 = x1'";
 }
 
 /// The model: the state (x1, x2).
@@ -66,15 +59,7 @@ impl Model for VanDerPol {
     }
 
     fn variables() -> Vec<Variable> {
-        use vr::*;
-        vec![
-            Variable::parameter(MU, "mu", "Damping of x2' = mu (1 - x1^2) x2 - x1", 1.0),
-            Variable::parameter(X1_0, "x1_0", "Initial value of x1", 2.0),
-            Variable::parameter(X2_0, "x2_0", "Initial value of x2", 0.0),
-            Variable::parameter(H_MAX, "h_max", "Longest internal RK4 step", 1e-3).unit("s"),
-            Variable::output(X1, "x1", "Position-like state x1"),
-            Variable::output(X2, "x2", "Velocity-like state x2 = x1'"),
-        ]
+        table()
     }
 
     fn new(store: &Store) -> Self {
