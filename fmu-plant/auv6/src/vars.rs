@@ -1,93 +1,15 @@
-//! The variable table of the `auv6` FMU. Value references are pinned here: they are the
-//! interface that scenarios, controllers and users rely on.
+//! The variables of the `auv6` FMU, one declaration each ([`fmu_export::variables!`]). Value
+//! references are pinned: they are the interface that scenarios, controllers and users rely on.
+//!
+//! The arrays whose elements have different units (the 6-DOF vectors, `M_A`, `L`) or different
+//! feedthrough (`v_current`, `tau_c`) are built by hand and enter with `use`: the macro has one
+//! unit and one feedthrough list per declaration.
 
 use fmu_export::{Variable, vector};
 use marine::remus::{self, Fins, Propeller};
 use marine::thrusters;
+use nalgebra::{SMatrix, SVector};
 
-/// Value references (per base type).
-pub mod vr {
-    // Real parameters
-    pub const M: u32 = 0;
-    pub const W: u32 = 1;
-    pub const B: u32 = 2;
-    pub const R_G: u32 = 3; // 3..=5
-    pub const R_B: u32 = 6; // 6..=8
-    pub const I_G: u32 = 9; // 9..=17, row-major
-    pub const M_A: u32 = 18; // 18..=53, 6x6 row-major
-    pub const D_LIN: u32 = 54; // 54..=59
-    pub const D_QUAD: u32 = 60; // 60..=65
-    pub const D_DECAY: u32 = 66; // 66..=71
-    pub const H_MAX: u32 = 72;
-    pub const P0: u32 = 73; // 73..=75
-    pub const EULER0: u32 = 76; // 76..=78
-    pub const NU0: u32 = 79; // 79..=84
-    pub const V_C: u32 = 90;
-    pub const BETA_C: u32 = 91;
-    pub const GM_MU: u32 = 92;
-    pub const GM_SIGMA: u32 = 93;
-    pub const V_C_MAX: u32 = 94;
-    pub const V_C_AMP: u32 = 95;
-    pub const V_C_PERIOD: u32 = 96;
-    pub const BETA_C_AMP: u32 = 97;
-    pub const BETA_C_PERIOD: u32 = 98;
-    pub const RHO: u32 = 100;
-    pub const D_PROP: u32 = 101;
-    pub const KT_0: u32 = 102;
-    pub const KT_MAX: u32 = 103;
-    pub const KQ_0: u32 = 104;
-    pub const KQ_MAX: u32 = 105;
-    pub const J_MAX: u32 = 106;
-    pub const T_PROP: u32 = 107;
-    pub const WAKE: u32 = 108;
-    pub const N_MAX: u32 = 109;
-    pub const T_N: u32 = 110;
-    pub const N0: u32 = 111;
-    pub const FIN_AREA: u32 = 112;
-    pub const CL_RUDDER: u32 = 113;
-    pub const CL_STERN: u32 = 114;
-    pub const X_FIN: u32 = 115;
-    pub const DELTA_MAX: u32 = 116;
-    pub const T_DELTA: u32 = 117;
-    pub const DELTA_RATE_MAX: u32 = 118;
-    pub const F_THR_MAX: u32 = 120;
-    pub const L: u32 = 121; // 121..=168, 6x8 row-major
-    // Real inputs
-    pub const TAU: u32 = 200; // 200..=205
-    pub const TAU_D: u32 = 206; // 206..=211
-    pub const F_THR: u32 = 212; // 212..=219
-    pub const N_CMD: u32 = 220;
-    pub const DELTA_R_CMD: u32 = 221;
-    pub const DELTA_S_CMD: u32 = 222;
-    pub const V_C_IN: u32 = 223; // 223..=225
-    // Real outputs
-    pub const P: u32 = 300; // 300..=302
-    pub const Q: u32 = 303; // 303..=306
-    pub const EULER: u32 = 307; // 307..=309
-    pub const NU: u32 = 310; // 310..=315
-    pub const NU_R: u32 = 316; // 316..=321
-    pub const V_WORLD: u32 = 322; // 322..=324
-    pub const V_CURRENT: u32 = 325; // 325..=327
-    pub const NU_DOT: u32 = 328; // 328..=333
-    pub const TAU_C: u32 = 334; // 334..=339
-    pub const U: u32 = 340;
-    pub const U_R: u32 = 341;
-    pub const N: u32 = 342;
-    pub const DELTA_R: u32 = 343;
-    pub const DELTA_S: u32 = 344;
-    pub const THRUST: u32 = 345;
-    pub const ENERGY: u32 = 346;
-    // Integer parameters
-    pub const ACTUATION: u32 = 0;
-    pub const CURRENT_MODE: u32 = 1;
-    pub const CURRENT_SEED: u32 = 2;
-    pub const THRUSTER_COUNT: u32 = 3;
-    // Boolean parameters
-    pub const MUNK_MOMENT: u32 = 0;
-}
-
-const NED: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
-const BODY: [&str; 3] = ["forward (body x)", "right (body y)", "down (body z)"];
 /// Symbol, name and unit of each DOF of nu and tau.
 const DOF: [(&str, &str, &str, &str); 6] = [
     ("u", "surge", "m/s", "N"),
@@ -105,6 +27,12 @@ const FORCE: [&str; 6] = [
     "M (pitch moment)",
     "N (yaw moment)",
 ];
+/// The DOF names, for `{label}`.
+const DOF_NAME: &[&str] = &["surge", "sway", "heave", "roll rate", "pitch rate", "yaw rate"];
+/// The ZYX Euler angles, for `{label}`.
+const EULER_ANGLES: &[&str] = &["roll phi", "pitch theta", "yaw psi"];
+/// The quaternion components, for `{label}`.
+const QUAT: &[&str] = &["w (scalar part)", "x", "y", "z"];
 
 /// Distance of the thrusters of the default 8-thruster layout from the body axes \[m\].
 pub const THRUSTER_ARM: f64 = 0.25;
@@ -135,649 +63,235 @@ fn inertia_unit(i: usize, j: usize) -> &'static str {
     }
 }
 
-/// The table.
-pub fn table() -> Vec<Variable> {
-    use vr::*;
-    let rem = remus::vehicle();
-    let damp = rem.damping;
-    let i_g = remus::inertia_cg();
-    let m_a = remus::added_mass();
-    let prop = Propeller::REMUS100;
-    let fins = Fins::REMUS100;
-    let layout = thrusters::eight_thruster_layout(THRUSTER_ARM);
+/// A vector over the 6 DOF, `units[0]` on the linear, `units[1]` on the angular ones.
+fn dof(vr: u32, base: &str, units: [&'static str; 2], f: impl Fn(u32, &str, usize) -> Variable) -> Vec<Variable> {
+    vector(vr, base, 6, |vr, n, i| f(vr, n, i).unit(units[i / 3]))
+}
 
-    let mut t = vec![
-        Variable::parameter(M, "m", "Vehicle mass (default: REMUS 100, 4/3 pi rho a b^2)", rem.m)
-            .unit("kg")
-            .min(1e-9),
-        Variable::parameter(
-            W,
-            "W",
-            "Weight W = m g, acting down at the centre of gravity (default: REMUS 100, m g with g = 9.81)",
-            rem.w,
-        )
-        .unit("N"),
-        Variable::parameter(
-            B,
-            "B",
-            "Buoyancy, acting up at the centre of buoyancy (default: REMUS 100, neutral B = W)",
-            rem.b,
-        )
-        .unit("N"),
-    ];
-    t.extend(vector(R_G, "r_g", 3, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Centre of gravity from the body origin CO, body frame, {} (default: REMUS 100, 0.02 m below CO)",
-                BODY[i]
-            ),
-            rem.r_g[i],
-        )
-        .unit("m")
-    }));
-    t.extend(vector(R_B, "r_b", 3, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!("Centre of buoyancy from CO, body frame, {} (default: at CO)", BODY[i]),
-            rem.r_b[i],
-        )
-        .unit("m")
-    }));
-    t.extend(matrix(I_G, "I_g", 3, 3, |vr, n, i, j| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Inertia tensor about the centre of gravity, body axes, element ({},{}); symmetric positive definite; \
-                 the model transfers it to CO (default: REMUS 100 spheroid)",
+/// The elements of a vector, as start values.
+fn elems<const N: usize>(v: &SVector<f64, N>) -> [f64; N] {
+    std::array::from_fn(|i| v[i])
+}
+
+/// The rows of a matrix, as start values.
+fn row_major<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> [[f64; C]; R] {
+    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+}
+
+fn names(base: &str, n: usize) -> Vec<String> {
+    (1..=n).map(|i| format!("{base}[{i}]")).collect()
+}
+
+fmu_export::variables! {
+    M = 0: parameter Real "m" = remus::vehicle().m, "Vehicle mass (default: REMUS 100, 4/3 pi rho a b^2)",
+        unit "kg", min 1e-9;
+    W = 1: parameter Real "W" = remus::vehicle().w,
+        "Weight W = m g, acting down at the centre of gravity (default: REMUS 100, m g with g = 9.81)", unit "N";
+    B = 2: parameter Real "B" = remus::vehicle().b,
+        "Buoyancy, acting up at the centre of buoyancy (default: REMUS 100, neutral B = W)", unit "N";
+    R_G = 3: parameter Real "r_g"[3] = elems(&remus::vehicle().r_g),
+        "Centre of gravity from the body origin CO, body frame, {body} (default: REMUS 100, 0.02 m below CO)",
+        unit "m";
+    R_B = 6: parameter Real "r_b"[3] = elems(&remus::vehicle().r_b),
+        "Centre of buoyancy from CO, body frame, {body} (default: at CO)", unit "m";
+    I_G = 9: parameter Real "I_g"[3, 3] = row_major(&remus::inertia_cg()),
+        "Inertia tensor about the centre of gravity, body axes, element ({i},{j}); symmetric positive definite; \
+         the model transfers it to CO (default: REMUS 100 spheroid)",
+        unit "kg.m2";
+    use [M_A = 18] {
+        let m_a = remus::added_mass();
+        matrix(M_A, "M_A", 6, 6, |vr, n, i, j| {
+            let d = format!(
+                "Added-mass matrix M_A = -[X_u' ...] (seed 003), element ({},{}); symmetric (default: REMUS 100 \
+                 diagonal)",
                 i + 1,
                 j + 1
-            ),
-            i_g[(i, j)],
-        )
-        .unit("kg.m2")
-    }));
-    t.extend(matrix(M_A, "M_A", 6, 6, |vr, n, i, j| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Added-mass matrix M_A = -[X_u' ...] (seed 003), element ({},{}); symmetric (default: REMUS 100 diagonal)",
-                i + 1,
-                j + 1
-            ),
-            m_a[(i, j)],
-        )
-        .unit(inertia_unit(i, j))
-    }));
-    t.extend(vector(D_LIN, "d_lin", 6, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Linear damping coefficient of {} ({}), >= 0: acts as -d_lin exp(-d_decay U_r) {}_r (default: REMUS 100 low-speed damping)",
-                DOF[i].1,
-                DOF[i].0,
-                DOF[i].0
-            ),
-            damp.linear[i],
-        )
-        .unit(if i < 3 { "N.s/m" } else { "N.m.s/rad" })
-        .min(0.0)
-    }));
-    t.extend(vector(D_QUAD, "d_quad", 6, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Quadratic damping coefficient of {} ({}), >= 0: acts as -d_quad |{}_r| {}_r (default: REMUS 100 surge drag 1/2 rho S CD0, crossflow drag)",
-                DOF[i].1, DOF[i].0, DOF[i].0, DOF[i].0
-            ),
-            damp.quadratic[i],
-        )
-        .unit(if i < 3 { "N.s2/m2" } else { "N.m.s2/rad2" })
-        .min(0.0)
-    }));
-    t.extend(vector(D_DECAY, "d_decay", 6, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Speed decay rate k of the linear {} damping, d_lin exp(-k U_r), >= 0; 0 keeps it constant (default: REMUS 100, 3 s/m on surge, sway, yaw)",
-                DOF[i].1
-            ),
-            damp.decay[i],
-        )
-        .unit("s/m")
-        .min(0.0)
-    }));
-    t.push(
-        Variable::parameter(
-            H_MAX,
-            "h_max",
-            "Longest internal RK4 step; each communication step is split into equal substeps no longer than this",
-            0.005,
-        )
-        .unit("s")
-        .min(1e-6),
-    );
-    t.extend(vector(P0, "p0", 3, |vr, n, i| {
-        Variable::parameter(vr, n, &format!("Initial position of CO, NED, {}", NED[i]), 0.0).unit("m")
-    }));
-    let en = ["roll phi", "pitch theta", "yaw psi"];
-    t.extend(vector(EULER0, "euler0", 3, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Initial attitude, ZYX Euler angle R = Rz(psi) Ry(theta) Rx(phi): {}",
-                en[i]
-            ),
-            0.0,
-        )
-        .unit("rad")
-    }));
-    t.extend(vector(NU0, "nu0", 6, |vr, n, i| {
-        Variable::parameter(
-            vr,
-            n,
-            &format!("Initial body velocity {} ({}), FRD body frame", DOF[i].0, DOF[i].1),
-            0.0,
-        )
-        .unit(DOF[i].2)
-    }));
-    // current
-    t.push(
-        Variable::parameter(V_C, "V_c", "Mean ocean current speed (horizontal), >= 0", 0.0)
-            .unit("m/s")
-            .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            BETA_C,
-            "beta_c",
-            "Mean direction the current flows TOWARDS, from north towards east (0: current flows north)",
-            0.0,
-        )
-        .unit("rad"),
-    );
-    t.push(
-        Variable::parameter(
-            GM_MU,
-            "gm_mu",
-            "Gauss-Markov current (current_mode = 1): inverse correlation time mu of V' + mu V = w, > 0",
-            0.01,
-        )
-        .unit("1/s")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            GM_SIGMA,
-            "gm_sigma",
-            "Gauss-Markov current: stationary standard deviation of the speed about V_c",
-            0.05,
-        )
-        .unit("m/s")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            V_C_MAX,
-            "V_c_max",
-            "Gauss-Markov current: the speed is clamped to [0, V_c_max]",
-            2.0,
-        )
-        .unit("m/s")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            V_C_AMP,
-            "V_c_amp",
-            "Sinusoidal current (current_mode = 2): speed amplitude, V_c(t) = V_c + V_c_amp sin(2 pi t/V_c_period)",
-            0.0,
-        )
-        .unit("m/s"),
-    );
-    t.push(
-        Variable::parameter(
-            V_C_PERIOD,
-            "V_c_period",
-            "Sinusoidal current: period of the speed variation, > 0",
-            600.0,
-        )
-        .unit("s")
-        .min(1e-9),
-    );
-    t.push(
-        Variable::parameter(
-            BETA_C_AMP,
-            "beta_c_amp",
-            "Sinusoidal current: direction amplitude, beta_c(t) = beta_c + beta_c_amp sin(2 pi t/beta_c_period)",
-            0.0,
-        )
-        .unit("rad"),
-    );
-    t.push(
-        Variable::parameter(
-            BETA_C_PERIOD,
-            "beta_c_period",
-            "Sinusoidal current: period of the direction variation, > 0",
-            600.0,
-        )
-        .unit("s")
-        .min(1e-9),
-    );
-    // torpedo actuation
-    t.push(
-        Variable::parameter(
-            RHO,
-            "rho",
-            "Water density for the propeller and fin forces (default: sea water, REMUS 100)",
-            prop.rho,
-        )
-        .unit("kg/m3")
-        .min(1e-9),
-    );
-    t.push(
-        Variable::parameter(
-            D_PROP,
-            "D_prop",
-            "Propeller diameter (torpedo mode; default: REMUS 100)",
-            prop.diameter,
-        )
-        .unit("m")
-        .min(1e-9),
-    );
-    t.push(Variable::parameter(
-        KT_0,
-        "kt_0",
-        "Thrust coefficient K_T at advance number J = 0 (Wageningen fit, REMUS 100)",
-        prop.kt_0,
-    ));
-    t.push(Variable::parameter(
-        KT_MAX,
-        "kt_max",
-        "Thrust coefficient K_T at J = J_max; K_T is linear in J between",
-        prop.kt_max,
-    ));
-    t.push(Variable::parameter(
-        KQ_0,
-        "kq_0",
-        "Torque coefficient K_Q at J = 0 (roll moment rho D^5 K_Q n|n|; 0 removes the propeller roll moment)",
-        prop.kq_0,
-    ));
-    t.push(Variable::parameter(
-        KQ_MAX,
-        "kq_max",
-        "Torque coefficient K_Q at J = J_max",
-        prop.kq_max,
-    ));
-    t.push(
-        Variable::parameter(
-            J_MAX,
-            "J_max",
-            "Advance number of the second point of the K_T, K_Q fits, > 0",
-            prop.j_max,
-        )
-        .min(1e-9),
-    );
-    t.push(Variable::parameter(
-        T_PROP,
-        "t_prop",
-        "Thrust deduction t: surge force (1 - t) T",
-        prop.thrust_deduction,
-    ));
-    t.push(Variable::parameter(
-        WAKE,
-        "wake",
-        "Wake fraction w: advance speed V_a = (1 - w) u_r (0.056: V_a = 0.944 u_r)",
-        prop.wake,
-    ));
-    t.push(
-        Variable::parameter(
-            N_MAX,
-            "n_max",
-            "Largest shaft speed magnitude (1525 rpm); n_cmd is clamped to [-n_max, n_max]",
-            remus::N_MAX,
-        )
-        .unit("rad/s")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            T_N,
-            "T_n",
-            "Shaft speed time constant, n' = (n_cmd - n)/T_n",
-            remus::T_N,
-        )
-        .unit("s")
-        .min(1e-9),
-    );
-    t.push(Variable::parameter(N0, "n0", "Initial shaft speed (torpedo mode)", 0.0).unit("rad/s"));
-    t.push(
-        Variable::parameter(
-            FIN_AREA,
-            "fin_area",
-            "Area of ONE tail fin; the rudder and the stern planes are pairs of fins",
-            fins.area,
-        )
-        .unit("m2")
-        .min(0.0),
-    );
-    t.push(Variable::parameter(
-        CL_RUDDER,
-        "cl_rudder",
-        "Rudder lift coefficient per rad of deflection",
-        fins.cl_rudder,
-    ));
-    t.push(Variable::parameter(
-        CL_STERN,
-        "cl_stern",
-        "Stern-plane lift coefficient per rad of deflection",
-        fins.cl_stern,
-    ));
-    t.push(
-        Variable::parameter(
-            X_FIN,
-            "x_fin",
-            "Longitudinal position of the fins from CO (negative: aft)",
-            fins.x,
-        )
-        .unit("m"),
-    );
-    t.push(
-        Variable::parameter(
-            DELTA_MAX,
-            "delta_max",
-            "Fin angle limit (15 deg); commands are clamped to [-delta_max, delta_max]",
-            remus::DELTA_MAX,
-        )
-        .unit("rad")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            T_DELTA,
-            "T_delta",
-            "Fin time constant, delta' = (delta_cmd - delta)/T_delta before the rate limit",
-            remus::T_DELTA,
-        )
-        .unit("s")
-        .min(1e-9),
-    );
-    t.push(
-        Variable::parameter(
-            DELTA_RATE_MAX,
-            "delta_rate_max",
-            "Fin rate limit |delta'| (60 deg/s, an assumption)",
-            remus::DELTA_RATE_MAX,
-        )
-        .unit("rad/s")
-        .min(1e-9),
-    );
-    // thrusters
-    t.push(
-        Variable::parameter(
-            F_THR_MAX,
-            "f_thr_max",
-            "Thruster mode: each thrust f_thr[j] is clamped to [-f_thr_max, f_thr_max]",
-            100.0,
-        )
-        .unit("N")
-        .min(0.0),
-    );
-    let rows = ["X", "Y", "Z", "K", "M", "N"];
-    t.extend(matrix(L, "L", 6, 8, |vr, n, i, j| {
-        let v = Variable::parameter(
-            vr,
-            n,
-            &format!(
-                "Thruster configuration matrix T = L U (seed 003): {} per newton of thruster {} (default: 8-thruster layout, arm {THRUSTER_ARM} m)",
-                rows[i],
-                j + 1
-            ),
-            layout[(i, j)],
+            );
+            Variable::parameter(vr, n, &d, m_a[(i, j)]).unit(inertia_unit(i, j))
+        })
+    };
+    use [D_LIN = 54] dof(D_LIN, "d_lin", ["N.s/m", "N.m.s/rad"], |vr, n, i| {
+        let (s, name, ..) = DOF[i];
+        let d = format!(
+            "Linear damping coefficient of {name} ({s}), >= 0: acts as -d_lin exp(-d_decay U_r) {s}_r (default: \
+             REMUS 100 low-speed damping)"
         );
-        if i < 3 { v } else { v.unit("m") }
-    }));
-    t.push(
-        Variable::parameter(
-            ACTUATION,
-            "actuation",
-            "Actuation: 0 generalized force (inputs tau[i]), 1 thrusters (inputs f_thr[j], tau = L f_thr), \
-             2 torpedo (inputs n_cmd, delta_r_cmd, delta_s_cmd; REMUS 100 propeller and fins)",
-            2,
-        )
-        .min(0.0)
-        .max(2.0),
-    );
-    t.push(
-        Variable::parameter(
-            CURRENT_MODE,
-            "current_mode",
-            "Internal current: 0 constant (V_c, beta_c), 1 first-order Gauss-Markov speed (seeded), 2 sinusoidal",
-            0,
-        )
-        .min(0.0)
-        .max(2.0),
-    );
-    t.push(Variable::parameter(
-        CURRENT_SEED,
-        "current_seed",
-        "Seed of the Gauss-Markov current's random numbers (same seed and steps: same run)",
-        1,
-    ));
-    t.push(
-        Variable::parameter(
-            THRUSTER_COUNT,
-            "thruster_count",
-            "Number of thrusters used in thruster mode: columns 1..thruster_count of L",
-            8,
-        )
-        .min(1.0)
-        .max(8.0),
-    );
-
-    t.push(Variable::parameter(
-        MUNK_MOMENT,
-        "munk_moment",
-        "Keep the Munk-moment entries of C_A (full seed-003 matrix). false (default, as Fossen's remus100.py): they and \
-         their skew partners are removed, which keeps the hull without lifting fins open-loop stable in pitch and yaw",
-        false,
-    ));
+        Variable::parameter(vr, n, &d, remus::vehicle().damping.linear[i]).min(0.0)
+    });
+    use [D_QUAD = 60] dof(D_QUAD, "d_quad", ["N.s2/m2", "N.m.s2/rad2"], |vr, n, i| {
+        let (s, name, ..) = DOF[i];
+        let d = format!(
+            "Quadratic damping coefficient of {name} ({s}), >= 0: acts as -d_quad |{s}_r| {s}_r (default: REMUS 100 \
+             surge drag 1/2 rho S CD0, crossflow drag)"
+        );
+        Variable::parameter(vr, n, &d, remus::vehicle().damping.quadratic[i]).min(0.0)
+    });
+    D_DECAY = 66: parameter Real "d_decay"[6] = elems(&remus::vehicle().damping.decay),
+        "Speed decay rate k of the linear {label} damping, d_lin exp(-k U_r), >= 0; 0 keeps it constant (default: \
+         REMUS 100, 3 s/m on surge, sway, yaw)",
+        unit "s/m", min 0.0, labels DOF_NAME;
+    H_MAX = 72: parameter Real "h_max" = 0.005,
+        "Longest internal RK4 step; each communication step is split into equal substeps no longer than this",
+        unit "s", min 1e-6;
+    P0 = 73: parameter Real "p0"[3] = 0.0, "Initial position of CO, NED, {axis}", unit "m";
+    EULER0 = 76: parameter Real "euler0"[3] = 0.0,
+        "Initial attitude, ZYX Euler angle R = Rz(psi) Ry(theta) Rx(phi): {label}", unit "rad", labels EULER_ANGLES;
+    use [NU0 = 79] vector(NU0, "nu0", 6, |vr, n, i| {
+        let d = format!("Initial body velocity {} ({}), FRD body frame", DOF[i].0, DOF[i].1);
+        Variable::parameter(vr, n, &d, 0.0).unit(DOF[i].2)
+    });
+    // current
+    V_C = 90: parameter Real "V_c" = 0.0, "Mean ocean current speed (horizontal), >= 0", unit "m/s", min 0.0;
+    BETA_C = 91: parameter Real "beta_c" = 0.0,
+        "Mean direction the current flows TOWARDS, from north towards east (0: current flows north)", unit "rad";
+    GM_MU = 92: parameter Real "gm_mu" = 0.01,
+        "Gauss-Markov current (current_mode = 1): inverse correlation time mu of V' + mu V = w, > 0",
+        unit "1/s", min 0.0;
+    GM_SIGMA = 93: parameter Real "gm_sigma" = 0.05,
+        "Gauss-Markov current: stationary standard deviation of the speed about V_c", unit "m/s", min 0.0;
+    V_C_MAX = 94: parameter Real "V_c_max" = 2.0, "Gauss-Markov current: the speed is clamped to [0, V_c_max]",
+        unit "m/s", min 0.0;
+    V_C_AMP = 95: parameter Real "V_c_amp" = 0.0,
+        "Sinusoidal current (current_mode = 2): speed amplitude, V_c(t) = V_c + V_c_amp sin(2 pi t/V_c_period)",
+        unit "m/s";
+    V_C_PERIOD = 96: parameter Real "V_c_period" = 600.0, "Sinusoidal current: period of the speed variation, > 0",
+        unit "s", min 1e-9;
+    BETA_C_AMP = 97: parameter Real "beta_c_amp" = 0.0,
+        "Sinusoidal current: direction amplitude, beta_c(t) = beta_c + beta_c_amp sin(2 pi t/beta_c_period)",
+        unit "rad";
+    BETA_C_PERIOD = 98: parameter Real "beta_c_period" = 600.0,
+        "Sinusoidal current: period of the direction variation, > 0", unit "s", min 1e-9;
+    // torpedo actuation
+    RHO = 100: parameter Real "rho" = Propeller::REMUS100.rho,
+        "Water density for the propeller and fin forces (default: sea water, REMUS 100)", unit "kg/m3", min 1e-9;
+    D_PROP = 101: parameter Real "D_prop" = Propeller::REMUS100.diameter,
+        "Propeller diameter (torpedo mode; default: REMUS 100)", unit "m", min 1e-9;
+    KT_0 = 102: parameter Real "kt_0" = Propeller::REMUS100.kt_0,
+        "Thrust coefficient K_T at advance number J = 0 (Wageningen fit, REMUS 100)";
+    KT_MAX = 103: parameter Real "kt_max" = Propeller::REMUS100.kt_max,
+        "Thrust coefficient K_T at J = J_max; K_T is linear in J between";
+    KQ_0 = 104: parameter Real "kq_0" = Propeller::REMUS100.kq_0,
+        "Torque coefficient K_Q at J = 0 (roll moment rho D^5 K_Q n|n|; 0 removes the propeller roll moment)";
+    KQ_MAX = 105: parameter Real "kq_max" = Propeller::REMUS100.kq_max, "Torque coefficient K_Q at J = J_max";
+    J_MAX = 106: parameter Real "J_max" = Propeller::REMUS100.j_max,
+        "Advance number of the second point of the K_T, K_Q fits, > 0", min 1e-9;
+    T_PROP = 107: parameter Real "t_prop" = Propeller::REMUS100.thrust_deduction,
+        "Thrust deduction t: surge force (1 - t) T";
+    WAKE = 108: parameter Real "wake" = Propeller::REMUS100.wake,
+        "Wake fraction w: advance speed V_a = (1 - w) u_r (0.056: V_a = 0.944 u_r)";
+    N_MAX = 109: parameter Real "n_max" = remus::N_MAX,
+        "Largest shaft speed magnitude (1525 rpm); n_cmd is clamped to [-n_max, n_max]", unit "rad/s", min 0.0;
+    T_N = 110: parameter Real "T_n" = remus::T_N, "Shaft speed time constant, n' = (n_cmd - n)/T_n",
+        unit "s", min 1e-9;
+    N0 = 111: parameter Real "n0" = 0.0, "Initial shaft speed (torpedo mode)", unit "rad/s";
+    FIN_AREA = 112: parameter Real "fin_area" = Fins::REMUS100.area,
+        "Area of ONE tail fin; the rudder and the stern planes are pairs of fins", unit "m2", min 0.0;
+    CL_RUDDER = 113: parameter Real "cl_rudder" = Fins::REMUS100.cl_rudder,
+        "Rudder lift coefficient per rad of deflection";
+    CL_STERN = 114: parameter Real "cl_stern" = Fins::REMUS100.cl_stern,
+        "Stern-plane lift coefficient per rad of deflection";
+    X_FIN = 115: parameter Real "x_fin" = Fins::REMUS100.x,
+        "Longitudinal position of the fins from CO (negative: aft)", unit "m";
+    DELTA_MAX = 116: parameter Real "delta_max" = remus::DELTA_MAX,
+        "Fin angle limit (15 deg); commands are clamped to [-delta_max, delta_max]", unit "rad", min 0.0;
+    T_DELTA = 117: parameter Real "T_delta" = remus::T_DELTA,
+        "Fin time constant, delta' = (delta_cmd - delta)/T_delta before the rate limit", unit "s", min 1e-9;
+    DELTA_RATE_MAX = 118: parameter Real "delta_rate_max" = remus::DELTA_RATE_MAX,
+        "Fin rate limit |delta'| (60 deg/s, an assumption)", unit "rad/s", min 1e-9;
+    // thrusters
+    F_THR_MAX = 120: parameter Real "f_thr_max" = 100.0,
+        "Thruster mode: each thrust f_thr[j] is clamped to [-f_thr_max, f_thr_max]", unit "N", min 0.0;
+    use [L = 121] {
+        let layout = thrusters::eight_thruster_layout(THRUSTER_ARM);
+        let force = ["X", "Y", "Z", "K", "M", "N"];
+        matrix(L, "L", 6, 8, |vr, n, i, j| {
+            let d = format!(
+                "Thruster configuration matrix T = L U (seed 003): {} per newton of thruster {} (default: 8-thruster \
+                 layout, arm {THRUSTER_ARM} m)",
+                force[i],
+                j + 1
+            );
+            let v = Variable::parameter(vr, n, &d, layout[(i, j)]);
+            if i < 3 { v } else { v.unit("m") }
+        })
+    };
+    ACTUATION = 0: parameter Integer "actuation" = 2,
+        "Actuation: 0 generalized force (inputs tau[i]), 1 thrusters (inputs f_thr[j], tau = L f_thr), \
+         2 torpedo (inputs n_cmd, delta_r_cmd, delta_s_cmd; REMUS 100 propeller and fins)",
+        min 0.0, max 2.0;
+    CURRENT_MODE = 1: parameter Integer "current_mode" = 0,
+        "Internal current: 0 constant (V_c, beta_c), 1 first-order Gauss-Markov speed (seeded), 2 sinusoidal",
+        min 0.0, max 2.0;
+    CURRENT_SEED = 2: parameter Integer "current_seed" = 1,
+        "Seed of the Gauss-Markov current's random numbers (same seed and steps: same run)";
+    THRUSTER_COUNT = 3: parameter Integer "thruster_count" = 8,
+        "Number of thrusters used in thruster mode: columns 1..thruster_count of L", min 1.0, max 8.0;
+    MUNK_MOMENT = 0: parameter Boolean "munk_moment" = false,
+        "Keep the Munk-moment entries of C_A (full seed-003 matrix). false (default, as Fossen's remus100.py): they \
+         and their skew partners are removed, which keeps the hull without lifting fins open-loop stable in pitch \
+         and yaw";
 
     // inputs
-    t.extend(vector(TAU, "tau", 6, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Generalized control force {}, body frame about CO (actuation = 0)",
-                FORCE[i]
-            ),
-            0.0,
-        )
-        .unit(DOF[i].3)
-    }));
-    t.extend(vector(TAU_D, "tau_d", 6, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Disturbance generalized force {}, body frame about CO (every actuation mode)",
-                FORCE[i]
-            ),
-            0.0,
-        )
-        .unit(DOF[i].3)
-    }));
-    t.extend(vector(F_THR, "f_thr", 8, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!("Thrust of thruster {} along its direction (actuation = 1)", i + 1),
-            0.0,
-        )
-        .unit("N")
-    }));
-    t.push(
-        Variable::input(
-            N_CMD,
-            "n_cmd",
-            "Propeller shaft speed command (actuation = 2); 1525 rpm = 159.7 rad/s",
-            0.0,
-        )
-        .unit("rad/s"),
-    );
-    t.push(
-        Variable::input(
-            DELTA_R_CMD,
-            "delta_r_cmd",
-            "Rudder angle command (actuation = 2); > 0 turns the bow to starboard (yaw moment N > 0)",
-            0.0,
-        )
-        .unit("rad"),
-    );
-    t.push(
-        Variable::input(
-            DELTA_S_CMD,
-            "delta_s_cmd",
-            "Stern-plane angle command (actuation = 2); > 0 pitches the bow up (pitch moment M > 0)",
-            0.0,
-        )
-        .unit("rad"),
-    );
-    t.extend(vector(V_C_IN, "v_c", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Additional ocean current velocity, NED, {} (added to the internal current; rate taken as 0)",
-                NED[i]
-            ),
-            0.0,
-        )
-        .unit("m/s")
-    }));
+    use [TAU = 200] dof(TAU, "tau", ["N", "N.m"], |vr, n, i| {
+        let d = format!("Generalized control force {}, body frame about CO (actuation = 0)", FORCE[i]);
+        Variable::input(vr, n, &d, 0.0)
+    });
+    use [TAU_D = 206] dof(TAU_D, "tau_d", ["N", "N.m"], |vr, n, i| {
+        let d = format!("Disturbance generalized force {}, body frame about CO (every actuation mode)", FORCE[i]);
+        Variable::input(vr, n, &d, 0.0)
+    });
+    F_THR = 212: input Real "f_thr"[8] = 0.0, "Thrust of thruster {i} along its direction (actuation = 1)", unit "N";
+    N_CMD = 220: input Real "n_cmd" = 0.0, "Propeller shaft speed command (actuation = 2); 1525 rpm = 159.7 rad/s",
+        unit "rad/s";
+    DELTA_R_CMD = 221: input Real "delta_r_cmd" = 0.0,
+        "Rudder angle command (actuation = 2); > 0 turns the bow to starboard (yaw moment N > 0)", unit "rad";
+    DELTA_S_CMD = 222: input Real "delta_s_cmd" = 0.0,
+        "Stern-plane angle command (actuation = 2); > 0 pitches the bow up (pitch moment M > 0)", unit "rad";
+    V_C_IN = 223: input Real "v_c"[3] = 0.0,
+        "Additional ocean current velocity, NED, {axis} (added to the internal current; rate taken as 0)", unit "m/s";
 
     // outputs
-    let vc_in: Vec<String> = (1..=3).map(|i| format!("v_c[{i}]")).collect();
-    let mut accel_deps: Vec<String> = Vec::new();
-    for base in ["tau", "tau_d"] {
-        accel_deps.extend((1..=6).map(|i| format!("{base}[{i}]")));
-    }
-    accel_deps.extend((1..=8).map(|i| format!("f_thr[{i}]")));
-    accel_deps.extend(vc_in.iter().cloned());
-    t.extend(vector(P, "p", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Position of the body origin CO, NED, {}", NED[i])).unit("m")
-    }));
-    let qn = ["w (scalar part)", "x", "y", "z"];
-    t.extend(vector(Q, "q", 4, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Attitude quaternion world_from_body (NED from FRD), scalar first (w, x, y, z), w >= 0: {}",
-                qn[i]
-            ),
-        )
-    }));
-    t.extend(vector(EULER, "euler", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Euler angle ZYX, R = Rz(psi) Ry(theta) Rx(phi), from the quaternion (roll, yaw in [-pi, pi]): {}",
-                en[i]
-            ),
-        )
-        .unit("rad")
-    }));
-    t.extend(vector(NU, "nu", 6, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Body velocity {} ({}) relative to the earth, FRD body frame",
-                DOF[i].0, DOF[i].1
-            ),
-        )
-        .unit(DOF[i].2)
-    }));
-    t.extend(vector(NU_R, "nu_r", 6, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Velocity relative to the water {}_r = {} - {}_c, body frame",
-                DOF[i].0, DOF[i].0, DOF[i].0
-            ),
-        )
-        .unit(DOF[i].2)
-        .feedthrough(&vc_in)
-    }));
-    t.extend(vector(V_WORLD, "v_world", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Velocity of CO over ground, NED (R nu1), {}", NED[i])).unit("m/s")
-    }));
-    t.extend(vector(V_CURRENT, "v_current", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Total ocean current acting (internal model + input v_c), NED, {}",
-                NED[i]
-            ),
-        )
-        .unit("m/s")
-        .feedthrough(&[vc_in[i].clone()])
-    }));
-    t.extend(vector(NU_DOT, "nu_dot", 6, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!("Body acceleration d{}/dt ({}), body frame", DOF[i].0, DOF[i].1),
-        )
-        .unit(if i < 3 { "m/s2" } else { "rad/s2" })
-        .feedthrough(&accel_deps)
-    }));
-    t.extend(vector(TAU_C, "tau_c", 6, |vr, n, i| {
-        let mut deps = vec![format!("tau[{}]", i + 1)];
-        deps.extend((1..=8).map(|j| format!("f_thr[{j}]")));
-        deps.extend(vc_in.iter().cloned());
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Actuator generalized force {} acting (tau, L f_thr, or propeller + fins)",
-                FORCE[i]
-            ),
-        )
-        .unit(DOF[i].3)
-        .feedthrough(&deps)
-    }));
-    t.push(Variable::output(U, "U", "Speed over ground |nu1|").unit("m/s"));
-    t.push(
-        Variable::output(U_R, "U_r", "Speed through the water |nu1_r|")
-            .unit("m/s")
-            .feedthrough(&vc_in),
-    );
-    t.push(Variable::output(N, "n", "Propeller shaft speed (torpedo mode; 0 otherwise)").unit("rad/s"));
-    t.push(Variable::output(DELTA_R, "delta_r", "Rudder angle (torpedo mode; 0 otherwise)").unit("rad"));
-    t.push(Variable::output(DELTA_S, "delta_s", "Stern-plane angle (torpedo mode; 0 otherwise)").unit("rad"));
-    t.push(
-        Variable::output(
-            THRUST,
-            "thrust",
-            "Propeller thrust T before thrust deduction (torpedo mode; 0 otherwise)",
-        )
-        .unit("N")
-        .feedthrough(&vc_in),
-    );
-    t.push(Variable::output(ENERGY, "energy", "Mechanical energy 1/2 nu^T M nu + (B - W) p_down + e3^T R (B r_b - W r_g) (kinetic with added mass, plus potential)").unit("J"));
-    t
+    P = 300: output Real "p"[3], "Position of the body origin CO, NED, {axis}", unit "m";
+    Q = 303: output Real "q"[4],
+        "Attitude quaternion world_from_body (NED from FRD), scalar first (w, x, y, z), w >= 0: {label}",
+        labels QUAT;
+    EULER = 307: output Real "euler"[3],
+        "Euler angle ZYX, R = Rz(psi) Ry(theta) Rx(phi), from the quaternion (roll, yaw in [-pi, pi]): {label}",
+        unit "rad", labels EULER_ANGLES;
+    use [NU = 310] vector(NU, "nu", 6, |vr, n, i| {
+        let d = format!("Body velocity {} ({}) relative to the earth, FRD body frame", DOF[i].0, DOF[i].1);
+        Variable::output(vr, n, &d).unit(DOF[i].2)
+    });
+    use [NU_R = 316] vector(NU_R, "nu_r", 6, |vr, n, i| {
+        let s = DOF[i].0;
+        let d = format!("Velocity relative to the water {s}_r = {s} - {s}_c, body frame");
+        Variable::output(vr, n, &d).unit(DOF[i].2).feedthrough(&names("v_c", 3))
+    });
+    V_WORLD = 322: output Real "v_world"[3], "Velocity of CO over ground, NED (R nu1), {axis}", unit "m/s";
+    use [V_CURRENT = 325] vector(V_CURRENT, "v_current", 3, |vr, n, i| {
+        let axis = fmu_export::declare::AXES[i];
+        let d = format!("Total ocean current acting (internal model + input v_c), NED, {axis}");
+        Variable::output(vr, n, &d).unit("m/s").feedthrough(&[format!("v_c[{}]", i + 1)])
+    });
+    use [NU_DOT = 328] dof(NU_DOT, "nu_dot", ["m/s2", "rad/s2"], |vr, n, i| {
+        let d = format!("Body acceleration d{}/dt ({}), body frame", DOF[i].0, DOF[i].1);
+        let deps = [names("tau", 6), names("tau_d", 6), names("f_thr", 8), names("v_c", 3)].concat();
+        Variable::output(vr, n, &d).feedthrough(&deps)
+    });
+    use [TAU_C = 334] vector(TAU_C, "tau_c", 6, |vr, n, i| {
+        let d = format!("Actuator generalized force {} acting (tau, L f_thr, or propeller + fins)", FORCE[i]);
+        let deps = [vec![format!("tau[{}]", i + 1)], names("f_thr", 8), names("v_c", 3)].concat();
+        Variable::output(vr, n, &d).unit(DOF[i].3).feedthrough(&deps)
+    });
+    U = 340: output Real "U", "Speed over ground |nu1|", unit "m/s";
+    U_R = 341: output Real "U_r", "Speed through the water |nu1_r|", unit "m/s", feeds &["v_c"];
+    N = 342: output Real "n", "Propeller shaft speed (torpedo mode; 0 otherwise)", unit "rad/s";
+    DELTA_R = 343: output Real "delta_r", "Rudder angle (torpedo mode; 0 otherwise)", unit "rad";
+    DELTA_S = 344: output Real "delta_s", "Stern-plane angle (torpedo mode; 0 otherwise)", unit "rad";
+    THRUST = 345: output Real "thrust", "Propeller thrust T before thrust deduction (torpedo mode; 0 otherwise)",
+        unit "N", feeds &["v_c"];
+    ENERGY = 346: output Real "energy",
+        "Mechanical energy 1/2 nu^T M nu + (B - W) p_down + e3^T R (B r_b - W r_g) (kinetic with added mass, plus \
+         potential)",
+        unit "J";
 }
