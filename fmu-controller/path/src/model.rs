@@ -3,46 +3,61 @@
 //! and its Serret-Frenet frame at varpi.
 
 use crate::{Frame, Path};
-use fmu_export::{
-    Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError, vector,
-};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 
 /// Value references (per base type).
 pub mod vr {
     use crate::params::PathVrs;
 
+    pub use super::decl::vr::*;
+
     /// The path block: Integer `path_shape` 0, Real `path_origin` 0..2, `path_direction`
     /// 3..5, `path_radius` 6, `path_climb` 7, `path_phase0` 8, Boolean `path_clockwise` 0,
     /// String `path_waypoints` 0.
     pub const PATH: PathVrs = PathVrs {
-        shape: 0,
-        origin: 0,
-        direction: 3,
-        radius: 6,
-        climb: 7,
-        phase0: 8,
-        clockwise: 0,
-        waypoints: 0,
+        shape: PATH_SHAPE,
+        origin: PATH_ORIGIN,
+        direction: PATH_DIRECTION,
+        radius: PATH_RADIUS,
+        climb: PATH_CLIMB,
+        phase0: PATH_PHASE0,
+        clockwise: PATH_CLOCKWISE,
+        waypoints: PATH_WAYPOINTS,
     };
-    // Real parameters
-    pub const VARPI0: u32 = 9;
-    pub const H_MAX: u32 = 10;
-    // Real inputs
-    pub const U_P: u32 = 100;
-    // Real outputs
-    pub const VARPI: u32 = 200;
-    pub const VARPI_DOT: u32 = 201;
-    pub const P_D: u32 = 202;
-    pub const T: u32 = 205;
-    pub const N: u32 = 208;
-    pub const B: u32 = 211;
-    pub const KAPPA: u32 = 214;
-    pub const TORSION: u32 = 215;
-    pub const PSI_P: u32 = 216;
-    pub const THETA_P: u32 = 217;
-    pub const KAPPA_H: u32 = 218;
-    pub const DKAPPA_H: u32 = 219;
-    pub const SPEED: u32 = 220;
+}
+
+/// The declarations; their value references are re-exported by `vr`, which adds the path
+/// block's `vr::PATH`.
+mod decl {
+    const AXES: &[&str] = &["north", "east", "down"];
+
+    fmu_export::variables! {
+        use [
+            PATH_SHAPE = 0, PATH_ORIGIN = 0, PATH_DIRECTION = 3, PATH_RADIUS = 6, PATH_CLIMB = 7,
+            PATH_PHASE0 = 8, PATH_CLOCKWISE = 0, PATH_WAYPOINTS = 0,
+        ] super::vr::PATH.variables();
+        VARPI0 = 9: parameter Real "varpi0" = 0.0,
+            "Initial path parameter varpi(0) (arc length in m for line, circle and helix; waypoint index for the spline)";
+        H_MAX = 10: parameter Real "h_max" = 0.01, "Longest internal RK4 step of the varpi integration", unit "s",
+            min 1e-6;
+        U_P = 100: input Real "U_p" = 1.0, "Path speed: arc length per second along the path, U_p = speed varpi'",
+            unit "m/s";
+        VARPI = 200: output Real "varpi", "Path parameter varpi (arc length in m except for the spline)";
+        VARPI_DOT = 201: output Real "varpi_dot", "Path parameter rate varpi' = U_p / speed(varpi)", feeds &["U_p"];
+        P_D = 202: output Real "p_d"[3], "Desired path point p_d(varpi), {label} (NED world)", unit "m", labels AXES;
+        T = 205: output Real "t"[3], "Unit tangent t = p_d' / |p_d'|, {label} (NED world)", labels AXES;
+        N = 208: output Real "n"[3],
+            "Unit principal normal (straight path: horizontal, to the right of t), {label} (NED world)", labels AXES;
+        B = 211: output Real "b"[3], "Unit binormal b = t x n, {label} (NED world)", labels AXES;
+        KAPPA = 214: output Real "kappa", "Curvature |p' x p''| / |p'|^3 >= 0", unit "1/m";
+        TORSION = 215: output Real "torsion", "Torsion (p' x p'') . p''' / |p' x p''|^2", unit "1/m";
+        PSI_P = 216: output Real "psi_p", "Azimuth of the tangent atan2(t_y, t_x), in [-pi, pi]", unit "rad";
+        THETA_P = 217: output Real "theta_p", "Elevation of the tangent -asin(t_z) (positive = climbing)", unit "rad";
+        KAPPA_H = 218: output Real "kappa_h",
+            "Signed horizontal curvature d(psi_p)/ds (> 0 turning clockwise seen from above)", unit "1/m";
+        DKAPPA_H = 219: output Real "dkappa_h", "Arc-length derivative of kappa_h", unit "1/m2";
+        SPEED = 220: output Real "speed", "|dp_d / dvarpi| (1 for line, circle and helix)";
+    }
 }
 
 /// The path-parameter integrator.
@@ -103,93 +118,7 @@ impl Model for PathModel {
     }
 
     fn variables() -> Vec<Variable> {
-        use vr::*;
-        let mut t = PATH.variables();
-        t.push(Variable::parameter(
-            VARPI0,
-            "varpi0",
-            "Initial path parameter varpi(0) (arc length in m for line, circle and helix; waypoint index for the spline)",
-            0.0,
-        ));
-        t.push(
-            Variable::parameter(
-                H_MAX,
-                "h_max",
-                "Longest internal RK4 step of the varpi integration",
-                0.01,
-            )
-            .unit("s")
-            .min(1e-6),
-        );
-        t.push(
-            Variable::input(
-                U_P,
-                "U_p",
-                "Path speed: arc length per second along the path, U_p = speed varpi'",
-                1.0,
-            )
-            .unit("m/s"),
-        );
-        t.push(Variable::output(
-            VARPI,
-            "varpi",
-            "Path parameter varpi (arc length in m except for the spline)",
-        ));
-        t.push(
-            Variable::output(
-                VARPI_DOT,
-                "varpi_dot",
-                "Path parameter rate varpi' = U_p / speed(varpi)",
-            )
-            .feedthrough(&["U_p"]),
-        );
-        let axes = ["north", "east", "down"];
-        for (v, base, what) in [
-            (P_D, "p_d", "Desired path point p_d(varpi)"),
-            (T, "t", "Unit tangent t = p_d' / |p_d'|"),
-            (
-                N,
-                "n",
-                "Unit principal normal (straight path: horizontal, to the right of t)",
-            ),
-            (B, "b", "Unit binormal b = t x n"),
-        ] {
-            t.extend(vector(v, base, 3, |vr, n, i| {
-                let x = Variable::output(vr, n, &format!("{what}, {} (NED world)", axes[i]));
-                if base == "p_d" { x.unit("m") } else { x }
-            }));
-        }
-        for (v, n, what, unit) in [
-            (KAPPA, "kappa", "Curvature |p' x p''| / |p'|^3 >= 0", "1/m"),
-            (TORSION, "torsion", "Torsion (p' x p'') . p''' / |p' x p''|^2", "1/m"),
-            (
-                PSI_P,
-                "psi_p",
-                "Azimuth of the tangent atan2(t_y, t_x), in [-pi, pi]",
-                "rad",
-            ),
-            (
-                THETA_P,
-                "theta_p",
-                "Elevation of the tangent -asin(t_z) (positive = climbing)",
-                "rad",
-            ),
-            (
-                KAPPA_H,
-                "kappa_h",
-                "Signed horizontal curvature d(psi_p)/ds (> 0 turning clockwise seen from above)",
-                "1/m",
-            ),
-            (DKAPPA_H, "dkappa_h", "Arc-length derivative of kappa_h", "1/m2"),
-        ] {
-            t.push(Variable::output(v, n, what).unit(unit));
-        }
-        t.push(Variable::output(
-            SPEED,
-            "speed",
-            "|dp_d / dvarpi| (1 for line, circle and helix)",
-        ));
-        t
+        decl::table()
     }
 
     fn new(store: &Store) -> Self {

@@ -5,7 +5,7 @@
 //! with [`PathVrs::parse`], so all of them agree on the geometry.
 
 use crate::{Path, Shape};
-use fmu_export::{Store, Variable, vector};
+use fmu_export::{Store, Variable};
 use nalgebra::Vector3;
 
 /// Where a model keeps the block. `shape` is an Integer, `clockwise` a Boolean,
@@ -33,75 +33,55 @@ pub struct PathVrs {
 /// Default waypoints of the spline shape.
 pub const DEFAULT_WAYPOINTS: &str = "0,0,0; 20,0,0; 30,10,0; 30,30,0";
 
+/// The block's declarations, at the value references of the `path` FMU (`vr::PATH`);
+/// `PathVrs::variables` moves them to a model's own.
+mod block {
+    use super::DEFAULT_WAYPOINTS;
+
+    const AXES: &[&str] = &["north", "east", "down"];
+
+    fmu_export::variables! {
+        SHAPE = 0: parameter Integer "path_shape" = 1,
+            "Path shape: 0 line (path_origin, path_direction), 1 horizontal circle (path_origin = centre, \
+             path_radius, path_phase0, path_clockwise), 2 helix (also path_climb), 3 natural cubic spline \
+             through path_waypoints (path parameter w in [0, n-1]); NED world frame",
+            min 0.0, max 3.0;
+        ORIGIN = 0: parameter Real "path_origin"[3] = 0.0, "Line origin / circle and helix centre, {label} (NED world)",
+            unit "m", labels AXES;
+        DIRECTION = 3: parameter Real "path_direction"[3] = [1.0, 0.0, 0.0],
+            "Line direction (normalised internally), {label} component (NED world)", labels AXES;
+        RADIUS = 6: parameter Real "path_radius" = 15.0, "Circle / helix radius", unit "m", min 1e-9;
+        CLIMB = 7: parameter Real "path_climb" = 0.0, "Helix: dz per rad of turn (NED: positive = descending)",
+            unit "m/rad";
+        PHASE0 = 8: parameter Real "path_phase0" = 0.0,
+            "Circle / helix: polar angle of the start point about the centre, from north towards east", unit "rad";
+        CLOCKWISE = 0: parameter Boolean "path_clockwise" = true,
+            "Circle / helix turning direction seen from above (true: clockwise, heading increases, \
+             kappa_h > 0)";
+        WAYPOINTS = 0: parameter String "path_waypoints" = DEFAULT_WAYPOINTS,
+            "Spline waypoints 'x,y,z; x,y,z; ...' in m (NED world), at least 2, consecutive distinct";
+    }
+}
+
 impl PathVrs {
     /// The parameters of the block. Default: clockwise horizontal circle of radius 15 m
     /// about the origin starting due north of it.
     pub fn variables(&self) -> Vec<Variable> {
-        let mut t = vec![
-            Variable::parameter(
-                self.shape,
-                "path_shape",
-                "Path shape: 0 line (path_origin, path_direction), 1 horizontal circle (path_origin = centre, \
-                 path_radius, path_phase0, path_clockwise), 2 helix (also path_climb), 3 natural cubic spline \
-                 through path_waypoints (path parameter w in [0, n-1]); NED world frame",
-                1,
-            )
-            .min(0.0)
-            .max(3.0),
-        ];
-        let axes = ["north", "east", "down"];
-        t.extend(vector(self.origin, "path_origin", 3, |vr, n, i| {
-            Variable::parameter(
-                vr,
-                n,
-                &format!("Line origin / circle and helix centre, {} (NED world)", axes[i]),
-                0.0,
-            )
-            .unit("m")
-        }));
-        t.extend(vector(self.direction, "path_direction", 3, |vr, n, i| {
-            Variable::parameter(
-                vr,
-                n,
-                &format!(
-                    "Line direction (normalised internally), {} component (NED world)",
-                    axes[i]
-                ),
-                if i == 0 { 1.0 } else { 0.0 },
-            )
-        }));
-        t.extend([
-            Variable::parameter(self.radius, "path_radius", "Circle / helix radius", 15.0)
-                .unit("m")
-                .min(1e-9),
-            Variable::parameter(
-                self.climb,
-                "path_climb",
-                "Helix: dz per rad of turn (NED: positive = descending)",
-                0.0,
-            )
-            .unit("m/rad"),
-            Variable::parameter(
-                self.phase0,
-                "path_phase0",
-                "Circle / helix: polar angle of the start point about the centre, from north towards east",
-                0.0,
-            )
-            .unit("rad"),
-            Variable::parameter(
-                self.clockwise,
-                "path_clockwise",
-                "Circle / helix turning direction seen from above (true: clockwise, heading increases, \
-                 kappa_h > 0)",
-                true,
-            ),
-            Variable::parameter(
-                self.waypoints,
-                "path_waypoints",
-                "Spline waypoints 'x,y,z; x,y,z; ...' in m (NED world), at least 2, consecutive distinct",
-                DEFAULT_WAYPOINTS,
-            ),
-        ]);
+        use block::vr;
+        let mut t = block::table();
+        for v in &mut t {
+            let (declared, here) = match v.name.split('[').next().unwrap_or_default() {
+                "path_shape" => (vr::SHAPE, self.shape),
+                "path_origin" => (vr::ORIGIN, self.origin),
+                "path_direction" => (vr::DIRECTION, self.direction),
+                "path_radius" => (vr::RADIUS, self.radius),
+                "path_climb" => (vr::CLIMB, self.climb),
+                "path_phase0" => (vr::PHASE0, self.phase0),
+                "path_clockwise" => (vr::CLOCKWISE, self.clockwise),
+                _ => (vr::WAYPOINTS, self.waypoints),
+            };
+            v.vr = here + (v.vr - declared);
+        }
         t
     }
 
