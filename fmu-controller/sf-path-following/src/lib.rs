@@ -14,48 +14,57 @@ pub mod law;
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use law::{Inputs, Params};
 
-/// Value references (per base type).
-pub mod vr {
-    // Real parameters
-    pub const U_D: u32 = 0;
-    pub const K_TAU: u32 = 1;
-    pub const K_N: u32 = 2;
-    pub const K_U: u32 = 3;
-    pub const K_R: u32 = 4;
-    pub const K_PSI: u32 = 5;
-    pub const M11: u32 = 6;
-    pub const M22: u32 = 7;
-    pub const M33: u32 = 8;
-    pub const D11: u32 = 9;
-    pub const D22: u32 = 10;
-    pub const D33: u32 = 11;
-    // Real inputs
-    pub const X: u32 = 100;
-    pub const Y: u32 = 101;
-    pub const PSI: u32 = 102;
-    pub const U: u32 = 103;
-    pub const V: u32 = 104;
-    pub const R: u32 = 105;
-    pub const XD: u32 = 106;
-    pub const YD: u32 = 107;
-    pub const PSI_P: u32 = 108;
-    pub const KAPPA_H: u32 = 109;
-    pub const DKAPPA_H: u32 = 110;
-    // Real outputs
-    pub const U_P: u32 = 200;
-    pub const TAU_X: u32 = 201;
-    pub const TAU_N: u32 = 202;
-    pub const TAU_E: u32 = 203;
-    pub const N_E: u32 = 204;
-    pub const PSI_ERR: u32 = 205;
-    pub const U_E: u32 = 206;
-    pub const OMEGA_E: u32 = 207;
-    pub const PSI_D: u32 = 208;
-    pub const BETA_D: u32 = 209;
-    pub const U_DD: u32 = 210;
-    pub const R_P: u32 = 211;
-    pub const PSI_E: u32 = 212;
-    pub const PSI_BIG: u32 = 213;
+/// Every input, in table order (the yaw moment depends on all of them).
+const ALL_DEPS: &[&str] = &[
+    "p[1]", "p[2]", "euler[3]", "nu[1]", "nu[2]", "nu[6]", "p_d[1]", "p_d[2]", "psi_p", "kappa_h", "dkappa_h",
+];
+/// The inputs of the Serret-Frenet position errors.
+const POS_DEPS: &[&str] = &["p[1]", "p[2]", "p_d[1]", "p_d[2]", "psi_p"];
+
+fmu_export::variables! {
+    U_D = 0: parameter Real "u_d" = 0.5, "Desired surge speed u_d > 0 (constant)", unit "m/s", min 1e-12;
+    K_TAU = 1: parameter Real "k_tau" = 1.0,
+        "Along-track gain of U_p = U_d + k_tau tau_e; must satisfy k_tau > U_d k_n", unit "1/s", min 1e-12;
+    K_N = 2: parameter Real "k_n" = 0.5, "Cross-track gain of Psi_d = -atan(k_n n_e)", unit "1/m", min 1e-12;
+    K_U = 3: parameter Real "k_u" = 1.0, "Surge-speed error gain: u_e' = -k_u u_e", unit "1/s", min 1e-12;
+    K_R = 4: parameter Real "k_R" = 3.0, "Heading-rate gain: Psi_e'' + k_R Psi_e' + k_Psi Psi_e = 0", unit "1/s",
+        min 1e-12;
+    K_PSI = 5: parameter Real "k_Psi" = 2.0, "Heading gain: Psi_e'' + k_R Psi_e' + k_Psi Psi_e = 0", unit "1/s2",
+        min 1e-12;
+    use [M11 = 6, M22 = 7, M33 = 8, D11 = 9, D22 = 10, D33 = 11]
+        auv3::diagonal_parameters([M11, M22, M33, D11, D22, D33], " of the law's model");
+
+    // inputs
+    use [X = 100, Y = 101, PSI = 102, U = 103, V = 104, R = 105] auv3::state_inputs([X, Y, PSI, U, V, R], "Vehicle");
+    XD = 106: input Real "p_d[1]" = 0.0, "Path point north (path FMU output)", unit "m";
+    YD = 107: input Real "p_d[2]" = 0.0, "Path point east (path FMU output)", unit "m";
+    PSI_P = 108: input Real "psi_p" = 0.0, "Path tangent azimuth (path FMU output)", unit "rad";
+    KAPPA_H = 109: input Real "kappa_h" = 0.0, "Signed horizontal path curvature d psi_p / ds (path FMU output)",
+        unit "1/m";
+    DKAPPA_H = 110: input Real "dkappa_h" = 0.0, "d kappa_h / ds (path FMU output)", unit "1/m2";
+
+    // outputs
+    U_P = 200: output Real "U_p", "Path speed U_p = U_d + k_tau tau_e (to the path FMU)", unit "m/s",
+        feeds POS_DEPS, feeds &["nu[2]"];
+    TAU_X = 201: output Real "tau[1]", "Surge force X = m11(-k_u u_e + u_d') - m22 v r + d11 u", unit "N",
+        feeds &["nu[1]", "nu[2]", "nu[6]"];
+    TAU_N = 202: output Real "tau[6]", "Yaw moment N (seed 003 sec. 3.2, analytic derivatives)", unit "N.m",
+        feeds ALL_DEPS;
+    TAU_E = 203: output Real "tau_e", "Along-track error (Serret-Frenet frame)", unit "m", feeds POS_DEPS;
+    N_E = 204: output Real "n_e", "Cross-track error, > 0 to the right of the path", unit "m", feeds POS_DEPS;
+    PSI_ERR = 205: output Real "Psi_e", "Heading error Psi_e = Psi - Psi_d, wrapped to [-pi, pi]", unit "rad",
+        feeds POS_DEPS, feeds &["euler[3]", "nu[2]"];
+    U_E = 206: output Real "u_e", "Surge-speed error u_e = u - u_d", unit "m/s", feeds &["nu[1]"];
+    OMEGA_E = 207: output Real "Omega_e", "Omega_e = r - r_p + beta_d' - Psi_d' (= Psi_e')", unit "rad/s",
+        feeds &ALL_DEPS[..10];
+    PSI_D = 208: output Real "Psi_d", "Desired Psi_d = -atan(k_n n_e)", unit "rad", feeds POS_DEPS;
+    BETA_D = 209: output Real "beta_d", "beta_d = atan(v / u_d)", unit "rad", feeds &["nu[2]"];
+    U_DD = 210: output Real "U_d", "U_d = sqrt(u_d^2 + v^2)", unit "m/s", feeds &["nu[2]"];
+    R_P = 211: output Real "r_p", "Path yaw rate r_p = kappa_h U_p", unit "rad/s", feeds POS_DEPS,
+        feeds &["nu[2]", "kappa_h"];
+    PSI_E = 212: output Real "psi_e", "psi - psi_p, wrapped to [-pi, pi]", unit "rad", feeds &["euler[3]", "psi_p"];
+    PSI_BIG = 213: output Real "Psi", "Psi = psi - psi_p + beta_d, wrapped", unit "rad",
+        feeds &["euler[3]", "psi_p", "nu[2]"];
 }
 
 /// The controller (stateless: everything is computed from the inputs).
@@ -110,144 +119,7 @@ impl Model for SfPath {
     }
 
     fn variables() -> Vec<Variable> {
-        use vr::*;
-        let mut t = Vec::new();
-        for (v, n, what, start, unit) in [
-            (U_D, "u_d", "Desired surge speed u_d > 0 (constant)", 0.5, "m/s"),
-            (
-                K_TAU,
-                "k_tau",
-                "Along-track gain of U_p = U_d + k_tau tau_e; must satisfy k_tau > U_d k_n",
-                1.0,
-                "1/s",
-            ),
-            (K_N, "k_n", "Cross-track gain of Psi_d = -atan(k_n n_e)", 0.5, "1/m"),
-            (K_U, "k_u", "Surge-speed error gain: u_e' = -k_u u_e", 1.0, "1/s"),
-            (
-                K_R,
-                "k_R",
-                "Heading-rate gain: Psi_e'' + k_R Psi_e' + k_Psi Psi_e = 0",
-                3.0,
-                "1/s",
-            ),
-            (
-                K_PSI,
-                "k_Psi",
-                "Heading gain: Psi_e'' + k_R Psi_e' + k_Psi Psi_e = 0",
-                2.0,
-                "1/s2",
-            ),
-        ] {
-            t.push(Variable::parameter(v, n, what, start).unit(unit).min(1e-12));
-        }
-        t.extend(auv3::diagonal_parameters(
-            [M11, M22, M33, D11, D22, D33],
-            " of the law's model",
-        ));
-        t.extend(auv3::state_inputs([X, Y, PSI, U, V, R], "Vehicle"));
-        for (v, n, what, unit) in [
-            (XD, "p_d[1]", "Path point north (path FMU output)", "m"),
-            (YD, "p_d[2]", "Path point east (path FMU output)", "m"),
-            (PSI_P, "psi_p", "Path tangent azimuth (path FMU output)", "rad"),
-            (
-                KAPPA_H,
-                "kappa_h",
-                "Signed horizontal path curvature d psi_p / ds (path FMU output)",
-                "1/m",
-            ),
-            (DKAPPA_H, "dkappa_h", "d kappa_h / ds (path FMU output)", "1/m2"),
-        ] {
-            t.push(Variable::input(v, n, what, 0.0).unit(unit));
-        }
-        let pos: &[&str] = &["p[1]", "p[2]", "p_d[1]", "p_d[2]", "psi_p"];
-        let with = |extra: &[&'static str]| -> Vec<&'static str> {
-            let mut d: Vec<&'static str> = vec!["p[1]", "p[2]", "p_d[1]", "p_d[2]", "psi_p"];
-            d.extend_from_slice(extra);
-            d
-        };
-        let all: Vec<&str> = vec![
-            "p[1]", "p[2]", "euler[3]", "nu[1]", "nu[2]", "nu[6]", "p_d[1]", "p_d[2]", "psi_p", "kappa_h", "dkappa_h",
-        ];
-        let outs: Vec<(u32, &str, &str, &str, Vec<&str>)> = vec![
-            (
-                U_P,
-                "U_p",
-                "Path speed U_p = U_d + k_tau tau_e (to the path FMU)",
-                "m/s",
-                with(&["nu[2]"]),
-            ),
-            (
-                TAU_X,
-                "tau[1]",
-                "Surge force X = m11(-k_u u_e + u_d') - m22 v r + d11 u",
-                "N",
-                vec!["nu[1]", "nu[2]", "nu[6]"],
-            ),
-            (
-                TAU_N,
-                "tau[6]",
-                "Yaw moment N (seed 003 sec. 3.2, analytic derivatives)",
-                "N.m",
-                all.clone(),
-            ),
-            (
-                TAU_E,
-                "tau_e",
-                "Along-track error (Serret-Frenet frame)",
-                "m",
-                pos.to_vec(),
-            ),
-            (
-                N_E,
-                "n_e",
-                "Cross-track error, > 0 to the right of the path",
-                "m",
-                pos.to_vec(),
-            ),
-            (
-                PSI_ERR,
-                "Psi_e",
-                "Heading error Psi_e = Psi - Psi_d, wrapped to [-pi, pi]",
-                "rad",
-                with(&["euler[3]", "nu[2]"]),
-            ),
-            (U_E, "u_e", "Surge-speed error u_e = u - u_d", "m/s", vec!["nu[1]"]),
-            (
-                OMEGA_E,
-                "Omega_e",
-                "Omega_e = r - r_p + beta_d' - Psi_d' (= Psi_e')",
-                "rad/s",
-                all[..10].to_vec(),
-            ),
-            (PSI_D, "Psi_d", "Desired Psi_d = -atan(k_n n_e)", "rad", pos.to_vec()),
-            (BETA_D, "beta_d", "beta_d = atan(v / u_d)", "rad", vec!["nu[2]"]),
-            (U_DD, "U_d", "U_d = sqrt(u_d^2 + v^2)", "m/s", vec!["nu[2]"]),
-            (
-                R_P,
-                "r_p",
-                "Path yaw rate r_p = kappa_h U_p",
-                "rad/s",
-                with(&["nu[2]", "kappa_h"]),
-            ),
-            (
-                PSI_E,
-                "psi_e",
-                "psi - psi_p, wrapped to [-pi, pi]",
-                "rad",
-                vec!["euler[3]", "psi_p"],
-            ),
-            (
-                PSI_BIG,
-                "Psi",
-                "Psi = psi - psi_p + beta_d, wrapped",
-                "rad",
-                vec!["euler[3]", "psi_p", "nu[2]"],
-            ),
-        ];
-        for (v, n, what, unit, dep) in outs {
-            t.push(Variable::output(v, n, what).unit(unit).feedthrough(&dep));
-        }
-        t
+        table()
     }
 
     fn new(store: &Store) -> Self {
