@@ -13,37 +13,32 @@
 mod doc;
 pub mod eight;
 
-use fmu_export::{
-    Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError, vector,
-};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use nalgebra::Vector3;
 
 pub use eight::Eight;
 
-/// Value references (per base type).
-pub mod vr {
-    // Real parameters
-    pub const CENTER: u32 = 0; // 0..=2
-    pub const A: u32 = 3;
-    pub const B: u32 = 4;
-    pub const C: u32 = 5;
-    pub const W: u32 = 6;
-    pub const T_RAMP: u32 = 7;
-    pub const T_START: u32 = 8;
-    // Real outputs
-    pub const P_D: u32 = 100;
-    pub const V_D: u32 = 103;
-    pub const A_D: u32 = 106;
-    pub const J_D: u32 = 109;
-    pub const S_D: u32 = 112;
-    pub const PHASE: u32 = 115;
-    pub const PHASE_RATE: u32 = 116;
-    pub const T_END: u32 = 117;
-    // Integer parameters
-    pub const LOOPS: u32 = 0;
+fmu_export::variables! {
+    CENTER = 0: parameter Real "center"[3] = [0.0, 0.0, -2.0], "Centre (crossing point, start and end), NED, {axis}",
+        unit "m";
+    A = 3: parameter Real "a" = 2.0, "North amplitude: a sin(phi)", unit "m";
+    B = 4: parameter Real "b" = 1.0, "East amplitude: b sin(2 phi)", unit "m";
+    C = 5: parameter Real "c" = 0.0, "Down amplitude: c sin(phi)", unit "m";
+    W = 6: parameter Real "w" = 1.6, "Phase rate at full speed", unit "rad/s", min 1e-9;
+    LOOPS = 0: parameter Integer "loops" = 2, "Number of loops (the phase ends at 2 pi loops)", min 1.0;
+    T_RAMP = 7: parameter Real "t_ramp" = 2.5, "Duration of the smooth ramp of the phase rate at each end",
+        unit "s", min 1e-9;
+    T_START = 8: parameter Real "t_start" = 0.0, "Time at which the figure starts (hover at the centre before)",
+        unit "s";
+    P_D = 100: output Real "p_d"[3], "Desired position, NED, {axis}", unit "m";
+    V_D = 103: output Real "v_d"[3], "Desired velocity, NED, {axis}", unit "m/s";
+    A_D = 106: output Real "a_d"[3], "Desired acceleration, NED, {axis}", unit "m/s2";
+    J_D = 109: output Real "j_d"[3], "Desired jerk (3rd derivative of p_d), NED, {axis}", unit "m/s3";
+    S_D = 112: output Real "s_d"[3], "Desired snap (4th derivative of p_d), NED, {axis}", unit "m/s4";
+    PHASE = 115: output Real "phase", "Phase phi of the lemniscate", unit "rad";
+    PHASE_RATE = 116: output Real "phase_rate", "Phase rate phi'", unit "rad/s";
+    T_END = 117: output Real "t_end", "Time at which the figure ends at rest at the centre", unit "s";
 }
-
-const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
 
 /// The figure-eight reference (stateless).
 #[derive(Debug, Clone)]
@@ -97,61 +92,7 @@ impl Model for FigureEight {
     }
 
     fn variables() -> Vec<Variable> {
-        use vr::*;
-        let mut t = Vec::new();
-        t.extend(vector(CENTER, "center", 3, |vr, n, i| {
-            Variable::parameter(
-                vr,
-                n,
-                &format!("Centre (crossing point, start and end), NED, {}", AXES[i]),
-                if i == 2 { -2.0 } else { 0.0 },
-            )
-            .unit("m")
-        }));
-        t.push(Variable::parameter(A, "a", "North amplitude: a sin(phi)", 2.0).unit("m"));
-        t.push(Variable::parameter(B, "b", "East amplitude: b sin(2 phi)", 1.0).unit("m"));
-        t.push(Variable::parameter(C, "c", "Down amplitude: c sin(phi)", 0.0).unit("m"));
-        t.push(
-            Variable::parameter(W, "w", "Phase rate at full speed", 1.6)
-                .unit("rad/s")
-                .min(1e-9),
-        );
-        t.push(Variable::parameter(LOOPS, "loops", "Number of loops (the phase ends at 2 pi loops)", 2).min(1.0));
-        t.push(
-            Variable::parameter(
-                T_RAMP,
-                "t_ramp",
-                "Duration of the smooth ramp of the phase rate at each end",
-                2.5,
-            )
-            .unit("s")
-            .min(1e-9),
-        );
-        t.push(
-            Variable::parameter(
-                T_START,
-                "t_start",
-                "Time at which the figure starts (hover at the centre before)",
-                0.0,
-            )
-            .unit("s"),
-        );
-        let outs: [(u32, &str, &str, &str); 5] = [
-            (P_D, "p_d", "Desired position", "m"),
-            (V_D, "v_d", "Desired velocity", "m/s"),
-            (A_D, "a_d", "Desired acceleration", "m/s2"),
-            (J_D, "j_d", "Desired jerk (3rd derivative of p_d)", "m/s3"),
-            (S_D, "s_d", "Desired snap (4th derivative of p_d)", "m/s4"),
-        ];
-        for (base, name, what, unit) in outs {
-            t.extend(vector(base, name, 3, |vr, n, i| {
-                Variable::output(vr, n, &format!("{what}, NED, {}", AXES[i])).unit(unit)
-            }));
-        }
-        t.push(Variable::output(PHASE, "phase", "Phase phi of the lemniscate").unit("rad"));
-        t.push(Variable::output(PHASE_RATE, "phase_rate", "Phase rate phi'").unit("rad/s"));
-        t.push(Variable::output(T_END, "t_end", "Time at which the figure ends at rest at the centre").unit("s"));
-        t
+        table()
     }
 
     fn new(store: &Store) -> Self {
