@@ -38,7 +38,7 @@ pub mod model;
 pub mod outer;
 pub mod vars;
 
-use fmu_export::{ModelInfo, Store, Variable, vector};
+use fmu_export::{ModelInfo, Store, Variable};
 use nalgebra::{Matrix3, Vector3};
 
 pub use law::InnerLaw;
@@ -46,13 +46,22 @@ pub use model::RpyController;
 pub use vars::{Deps, vr};
 
 /// Value references of the hierarchical law's own variables.
-pub mod hvr {
-    /// `k_eta[1..3]` (Real parameters).
-    pub const K_ETA: u32 = 40;
-    /// `k_eta_dot[1..3]` (Real parameters).
-    pub const K_ETA_DOT: u32 = 43;
-    /// `tau_tilde[1..3]` (Real outputs).
-    pub const TAU_TILDE: u32 = 243;
+pub use law_vars::vr as hvr;
+
+mod law_vars {
+    use super::{DEFAULT_K_ETA, DEFAULT_K_ETA_DOT};
+    use crate::vars::{EULER, outputs_each};
+
+    fmu_export::variables! {
+        K_ETA = 40: tunable Real "k_eta"[3] = DEFAULT_K_ETA,
+            "Attitude gain of tau~ = eta_d'' - k_eta e_eta - k_eta_dot e_eta', {label} (default: poles at 20 rad/s)",
+            labels &EULER, unit "1/s2", min 0.0;
+        K_ETA_DOT = 43: tunable Real "k_eta_dot"[3] = DEFAULT_K_ETA_DOT,
+            "Attitude-rate gain of tau~, {label} (default: damping 0.8)", labels &EULER, unit "1/s", min 0.0;
+        use [TAU_TILDE = 243] outputs_each(TAU_TILDE, "tau_tilde",
+            "Virtual control tau~ (commanded eta'' after feedback linearisation), {label}", &EULER, "rad/s2",
+            |d, i| d.attitude_axis(i));
+    }
 }
 
 /// Default `k_eta`: attitude poles at 20 rad/s (`s^2 + 32 s + 400`, damping 0.8).
@@ -101,44 +110,8 @@ impl InnerLaw for FeedbackLinearization {
         }
     }
 
-    fn variables(deps: &Deps) -> Vec<Variable> {
-        use vars::EULER;
-        let mut t = vector(hvr::K_ETA, "k_eta", 3, |vr, n, i| {
-            Variable::tunable(
-                vr,
-                n,
-                &format!(
-                    "Attitude gain of tau~ = eta_d'' - k_eta e_eta - k_eta_dot e_eta', {} (default: poles at 20 rad/s)",
-                    EULER[i]
-                ),
-                DEFAULT_K_ETA,
-            )
-            .unit("1/s2")
-            .min(0.0)
-        });
-        t.extend(vector(hvr::K_ETA_DOT, "k_eta_dot", 3, |vr, n, i| {
-            Variable::tunable(
-                vr,
-                n,
-                &format!("Attitude-rate gain of tau~, {} (default: damping 0.8)", EULER[i]),
-                DEFAULT_K_ETA_DOT,
-            )
-            .unit("1/s")
-            .min(0.0)
-        }));
-        t.extend(vector(hvr::TAU_TILDE, "tau_tilde", 3, |vr, n, i| {
-            Variable::output(
-                vr,
-                n,
-                &format!(
-                    "Virtual control tau~ (commanded eta'' after feedback linearisation), {}",
-                    EULER[i]
-                ),
-            )
-            .unit("rad/s2")
-            .feedthrough(&deps.attitude_axis(i))
-        }));
-        t
+    fn variables(_deps: &Deps) -> Vec<Variable> {
+        law_vars::table()
     }
 
     fn gains(s: &Store) -> Result<FlGains, String> {

@@ -8,58 +8,16 @@ use fmu_export::{Variable, vector};
 use multirotor::signals::{FlatVrs, LawBodyVrs, StateVrs, YawVrs, names};
 use plant_physics::rotors::MAX_ROTORS;
 
-/// Value references (per base type) of the shared part.
+/// Value references (per base type): those of the shared part ([`var`] has their typed
+/// handles) and where the inner law's block starts.
 pub mod vr {
-    // Real parameters
-    pub const M: u32 = 0;
-    pub const G: u32 = 1;
-    pub const J: u32 = 2; // 2..=10, row-major
-    pub const KP: u32 = 11;
-    pub const KD: u32 = 12;
-    pub const KI: u32 = 13;
-    pub const OMEGA_F: u32 = 14;
-    pub const ZETA_F: u32 = 15;
-    pub const ARM_LENGTH: u32 = 16;
-    pub const K_F: u32 = 17;
-    pub const K_M: u32 = 18;
-    pub const ROTOR_AZIMUTH: u32 = 19; // 19..=26
+    pub use super::shared::vr::*;
     /// First value reference of the inner law's parameters.
     pub const LAW_PARAMS: u32 = 40;
-    // Real inputs
-    pub const P: u32 = 100;
-    pub const V: u32 = 103;
-    pub const R: u32 = 106; // 106..=114
-    pub const OMEGA: u32 = 115;
-    pub const P_D: u32 = 118;
-    pub const V_D: u32 = 121;
-    pub const A_D: u32 = 124;
-    pub const PSI_D: u32 = 127;
-    pub const PSI_D_DOT: u32 = 128;
-    pub const PSI_D_DDOT: u32 = 129;
-    pub const F_EXT_HAT: u32 = 130;
-    pub const TAU_EXT_HAT: u32 = 133;
-    // Real outputs
-    pub const F: u32 = 200;
-    pub const TAU: u32 = 201;
-    pub const W_CMD: u32 = 204; // 204..=211
-    pub const E_P: u32 = 212;
-    pub const E_P_NORM: u32 = 215;
-    pub const E_V: u32 = 216;
-    pub const ETA: u32 = 219;
-    pub const ETA_D: u32 = 222;
-    pub const ETA_D_DOT: u32 = 225;
-    pub const ETA_D_DDOT: u32 = 228;
-    pub const E_ETA: u32 = 231;
-    pub const E_ETA_DOT: u32 = 234;
-    pub const MU: u32 = 237;
-    pub const XI: u32 = 240;
     /// First value reference of the inner law's diagnostics.
     pub const LAW_OUTPUTS: u32 = 243;
-    // Integer parameters
-    pub const FRAME: u32 = 0;
-    pub const ROTOR_COUNT: u32 = 1;
-    pub const ROTOR_SPIN: u32 = 2; // 2..=9
 }
+pub use shared::var;
 
 /// World and body axes, for descriptions.
 pub use multirotor::signals::{AXES, BODY};
@@ -246,215 +204,122 @@ pub const ROTORS: multirotor::rotor_params::RotorVrs = multirotor::rotor_params:
     rotor_azimuth: vr::ROTOR_AZIMUTH,
 };
 
-/// The shared table followed by the inner law's `law` variables.
-pub fn table(law: Vec<Variable>) -> Vec<Variable> {
-    use vr::*;
-    let mut t = LawBodyVrs::new(M, G, J).parameters();
-    t.push(
-        Variable::tunable(
-            KP,
-            "kp",
+/// Real outputs `name[1..=n]`, `n = labels.len()`, whose elements read different inputs:
+/// element `i` is described by `desc` with `{label}` replaced by `labels[i]` and depends on
+/// `feeds(&Deps::new(), i)`. For `use [...]` in [`fmu_export::variables!`], whose `feeds`
+/// gives every element of an array the same list.
+pub fn outputs_each(
+    vr: u32,
+    name: &str,
+    desc: &str,
+    labels: &[&str],
+    unit: &'static str,
+    feeds: impl Fn(&Deps, usize) -> Vec<String>,
+) -> Vec<Variable> {
+    let d = Deps::new();
+    vector(vr, name, labels.len() as u32, |vr, n, i| {
+        Variable::output(vr, n, &desc.replace("{label}", labels[i]))
+            .unit(unit)
+            .feedthrough(&feeds(&d, i))
+    })
+}
+
+/// [`Deps::thrust`].
+const THRUST: &[&str] = &["p", "v", "p_d", "v_d", "a_d", "f_ext_hat"];
+/// [`Deps::all`].
+const ALL: &[&str] = &[
+    "p",
+    "v",
+    "R[1,2]",
+    "R[1,3]",
+    "R[2,2]",
+    "R[2,3]",
+    "R[3,1]",
+    "R[3,2]",
+    "R[3,3]",
+    "omega",
+    "p_d",
+    "v_d",
+    "a_d",
+    "psi_d",
+    "psi_d_dot",
+    "psi_d_ddot",
+    "f_ext_hat",
+    "tau_ext_hat",
+];
+
+mod shared {
+    use super::{
+        ALL, AXES, BODY, DEFAULT_KD, DEFAULT_KP, DEFAULT_OMEGA_F, DEFAULT_ZETA_F, Deps, EULER, FlatVrs, LawBodyVrs,
+        MAX_ROTORS, ROTORS, StateVrs, THRUST, YawVrs, outputs_each,
+    };
+
+    fmu_export::variables! {
+        use [M = 0, G = 1, J = 2] LawBodyVrs::new(M, G, J).parameters();
+        KP = 11: tunable Real "kp" = DEFAULT_KP,
             "Position gain of mu_d = a_d - kp e_p - kd e_p' - ki xi (default: outer poles at 2.5 rad/s, damping 0.8)",
-            DEFAULT_KP,
-        )
-        .unit("1/s2")
-        .min(0.0),
-    );
-    t.push(
-        Variable::tunable(
-            KD,
-            "kd",
-            "Velocity gain of mu_d (default 4: damping 0.8 with kp = 6.25)",
-            DEFAULT_KD,
-        )
-        .unit("1/s")
-        .min(0.0),
-    );
-    t.push(
-        Variable::tunable(
-            KI,
-            "ki",
-            "Integral gain of mu_d (0: no integral action); needs kd kp > ki (Hurwitz)",
-            0.0,
-        )
-        .unit("1/s3")
-        .min(0.0),
-    );
-    t.push(
-        Variable::parameter(
-            OMEGA_F,
-            "omega_f",
+            unit "1/s2", min 0.0;
+        KD = 12: tunable Real "kd" = DEFAULT_KD, "Velocity gain of mu_d (default 4: damping 0.8 with kp = 6.25)",
+            unit "1/s", min 0.0;
+        KI = 13: tunable Real "ki" = 0.0, "Integral gain of mu_d (0: no integral action); needs kd kp > ki (Hurwitz)",
+            unit "1/s3", min 0.0;
+        OMEGA_F = 14: parameter Real "omega_f" = DEFAULT_OMEGA_F,
             "Natural frequency of the second-order low-pass differentiator of the desired roll and pitch (must \
              exceed the attitude poles)",
-            DEFAULT_OMEGA_F,
-        )
-        .unit("rad/s")
-        .min(0.0),
-    );
-    t.push(Variable::parameter(ZETA_F, "zeta_f", "Damping ratio of the differentiator", DEFAULT_ZETA_F).min(0.0));
-    t.extend(ROTORS.variables());
+            unit "rad/s", min 0.0;
+        ZETA_F = 15: parameter Real "zeta_f" = DEFAULT_ZETA_F, "Damping ratio of the differentiator", min 0.0;
+        use [FRAME = 0, ROTOR_COUNT = 1, ROTOR_SPIN = 2, ARM_LENGTH = 16, K_F = 17, K_M = 18, ROTOR_AZIMUTH = 19]
+            ROTORS.variables();
 
-    // inputs: the plant's outputs
-    t.extend(StateVrs::new(P, V, R, OMEGA).inputs());
-    // inputs: the reference's outputs
-    t.extend(FlatVrs::new(P_D, V_D, A_D).inputs());
-    t.extend(YawVrs::new(PSI_D, PSI_D_DOT, PSI_D_DDOT).inputs());
-    // inputs: the wrench estimator's outputs
-    t.extend(vector(F_EXT_HAT, "f_ext_hat", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Estimated external force, world frame (0 without estimator), {}",
-                AXES[i]
-            ),
-            0.0,
-        )
-        .unit("N")
-    }));
-    t.extend(vector(TAU_EXT_HAT, "tau_ext_hat", 3, |vr, n, i| {
-        Variable::input(
-            vr,
-            n,
-            &format!(
-                "Estimated external torque, body frame (0 without estimator), {}",
-                BODY[i]
-            ),
-            0.0,
-        )
-        .unit("N.m")
-    }));
+        // inputs: the plant's outputs
+        use [P = 100, V = 103, R = 106, OMEGA = 115] StateVrs::new(P, V, R, OMEGA).inputs();
+        // inputs: the reference's outputs
+        use [P_D = 118, V_D = 121, A_D = 124] FlatVrs::new(P_D, V_D, A_D).inputs();
+        use [PSI_D = 127, PSI_D_DOT = 128, PSI_D_DDOT = 129] YawVrs::new(PSI_D, PSI_D_DOT, PSI_D_DDOT).inputs();
+        // inputs: the wrench estimator's outputs
+        F_EXT_HAT = 130: input Real "f_ext_hat"[3] = 0.0,
+            "Estimated external force, world frame (0 without estimator), {axis}", unit "N";
+        TAU_EXT_HAT = 133: input Real "tau_ext_hat"[3] = 0.0,
+            "Estimated external torque, body frame (0 without estimator), {body}", unit "N.m";
 
-    // outputs, with their exact direct feedthrough
-    let d = Deps::new();
-    let all = d.all();
-    t.push(
-        Variable::output(F, "f", "Total thrust command u_T along -b3 (>= 0)")
-            .unit("N")
-            .feedthrough(&d.thrust()),
-    );
-    t.extend(vector(TAU, "tau", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Control torque command, body frame, {}", BODY[i]))
-            .unit("N.m")
-            .feedthrough(&d.torque(i))
-    }));
-    t.extend(vector(W_CMD, "w_cmd", MAX_ROTORS as u32, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Speed command of rotor {} from the inverse allocation sqrt(max(T_i, 0)/k_f), T = A^+ [f; tau]; 0 beyond \
-                 the frame's rotors",
-                i + 1
-            ),
-        )
-        .unit("rad/s")
-        .feedthrough(&all)
-    }));
-    t.extend(vector(E_P, "e_p", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Position error p - p_d, NED, {}", AXES[i]))
-            .unit("m")
-            .feedthrough(&[d.p[i].clone(), d.p_d[i].clone()])
-    }));
-    t.push(
-        Variable::output(E_P_NORM, "e_p_norm", "Position error norm |p - p_d|")
-            .unit("m")
-            .feedthrough(&Deps::of(&[&d.p, &d.p_d])),
-    );
-    t.extend(vector(E_V, "e_v", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Velocity error v - v_d, NED, {}", AXES[i]))
-            .unit("m/s")
-            .feedthrough(&[d.v[i].clone(), d.v_d[i].clone()])
-    }));
-    t.extend(vector(ETA, "eta", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Measured ZYX Euler angle, {}", EULER[i]))
-            .unit("rad")
-            .feedthrough(&Deps::r_euler(i))
-    }));
-    t.extend(vector(ETA_D, "eta_d", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Desired Euler angle (roll, pitch from the thrust direction; yaw = psi_d), {}",
-                EULER[i]
-            ),
-        )
-        .unit("rad")
-        .feedthrough(&if i < 2 { d.tilt() } else { d.psi_d.clone() })
-    }));
-    t.extend(vector(ETA_D_DOT, "eta_d_dot", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Desired Euler rate (roll, pitch: differentiator state; yaw: psi_d_dot), {}",
-                EULER[i]
-            ),
-        )
-        .unit("rad/s")
-        .feedthrough(&if i < 2 { Vec::new() } else { d.psi_d_dot.clone() })
-    }));
-    t.extend(vector(ETA_D_DDOT, "eta_d_ddot", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Desired Euler acceleration (roll, pitch: differentiator; yaw: psi_d_ddot), {}",
-                EULER[i]
-            ),
-        )
-        .unit("rad/s2")
-        .feedthrough(&if i < 2 { d.tilt() } else { d.psi_d_ddot.clone() })
-    }));
-    t.extend(vector(E_ETA, "e_eta", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!("Attitude error eta - eta_d wrapped to (-pi, pi], {}", EULER[i]),
-        )
-        .unit("rad")
-        .feedthrough(&d.e_eta(i))
-    }));
-    t.extend(vector(E_ETA_DOT, "e_eta_dot", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Attitude rate error eta' - eta_d', eta' = Q(eta)^-1 omega, {}",
-                EULER[i]
-            ),
-        )
-        .unit("rad/s")
-        .feedthrough(&d.e_eta_dot(i))
-    }));
-    t.extend(vector(MU, "mu_d", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!(
-                "Virtual acceleration mu_d = a_d - kp e_p - kd e_p' - ki xi, NED, {}",
-                AXES[i]
-            ),
-        )
-        .unit("m/s2")
-        .feedthrough(&[
-            d.p[i].clone(),
-            d.v[i].clone(),
-            d.p_d[i].clone(),
-            d.v_d[i].clone(),
-            d.a_d[i].clone(),
-        ])
-    }));
-    t.extend(vector(XI, "xi", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!("Integral of the position error (state), NED, {}", AXES[i]),
-        )
-        .unit("m.s")
-        .feedthrough::<String>(&[])
-    }));
+        // outputs, with their exact direct feedthrough
+        F = 200: output Real "f", "Total thrust command u_T along -b3 (>= 0)", unit "N", feeds THRUST;
+        use [TAU = 201] outputs_each(TAU, "tau", "Control torque command, body frame, {label}", &BODY, "N.m",
+            |d, i| d.torque(i));
+        W_CMD = 204: output Real "w_cmd"[MAX_ROTORS],
+            "Speed command of rotor {i} from the inverse allocation sqrt(max(T_i, 0)/k_f), T = A^+ [f; tau]; 0 beyond \
+             the frame's rotors",
+            unit "rad/s", feeds ALL;
+        use [E_P = 212] outputs_each(E_P, "e_p", "Position error p - p_d, NED, {label}", &AXES, "m",
+            |d, i| vec![d.p[i].clone(), d.p_d[i].clone()]);
+        E_P_NORM = 215: output Real "e_p_norm", "Position error norm |p - p_d|", unit "m", feeds &["p", "p_d"];
+        use [E_V = 216] outputs_each(E_V, "e_v", "Velocity error v - v_d, NED, {label}", &AXES, "m/s",
+            |d, i| vec![d.v[i].clone(), d.v_d[i].clone()]);
+        use [ETA = 219] outputs_each(ETA, "eta", "Measured ZYX Euler angle, {label}", &EULER, "rad",
+            |_, i| Deps::r_euler(i));
+        use [ETA_D = 222] outputs_each(ETA_D, "eta_d",
+            "Desired Euler angle (roll, pitch from the thrust direction; yaw = psi_d), {label}", &EULER, "rad",
+            |d, i| if i < 2 { d.tilt() } else { d.psi_d.clone() });
+        use [ETA_D_DOT = 225] outputs_each(ETA_D_DOT, "eta_d_dot",
+            "Desired Euler rate (roll, pitch: differentiator state; yaw: psi_d_dot), {label}", &EULER, "rad/s",
+            |d, i| if i < 2 { Vec::new() } else { d.psi_d_dot.clone() });
+        use [ETA_D_DDOT = 228] outputs_each(ETA_D_DDOT, "eta_d_ddot",
+            "Desired Euler acceleration (roll, pitch: differentiator; yaw: psi_d_ddot), {label}", &EULER, "rad/s2",
+            |d, i| if i < 2 { d.tilt() } else { d.psi_d_ddot.clone() });
+        use [E_ETA = 231] outputs_each(E_ETA, "e_eta", "Attitude error eta - eta_d wrapped to (-pi, pi], {label}",
+            &EULER, "rad", |d, i| d.e_eta(i));
+        use [E_ETA_DOT = 234] outputs_each(E_ETA_DOT, "e_eta_dot",
+            "Attitude rate error eta' - eta_d', eta' = Q(eta)^-1 omega, {label}", &EULER, "rad/s",
+            |d, i| d.e_eta_dot(i));
+        use [MU = 237] outputs_each(MU, "mu_d", "Virtual acceleration mu_d = a_d - kp e_p - kd e_p' - ki xi, NED, {label}",
+            &AXES, "m/s2", |d, i| vec![d.p[i].clone(), d.v[i].clone(), d.p_d[i].clone(), d.v_d[i].clone(), d.a_d[i].clone()]);
+        XI = 240: output Real "xi"[3], "Integral of the position error (state), NED, {axis}", unit "m.s";
+    }
+}
+
+/// The shared table followed by the inner law's `law` variables.
+pub fn table(law: Vec<Variable>) -> Vec<Variable> {
+    let mut t = shared::table();
     t.extend(law);
     t
 }
