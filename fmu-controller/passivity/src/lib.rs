@@ -28,26 +28,47 @@
 
 mod doc;
 
-use fmu_export::{ModelInfo, Store, Variable, vector};
+use fmu_export::{ModelInfo, Store, Variable};
 use hierarchical::gains::{self, Level};
 use hierarchical::law::{Attitude, Common, InnerLaw};
-use hierarchical::vars::{Deps, EULER, LEE_J};
+use hierarchical::vars::{Deps, LEE_J};
 use nalgebra::{Matrix3, Vector3};
 
 pub use hierarchical::vr;
 
 /// Value references of the passivity law's own variables.
-pub mod pvr {
-    /// `sigma` (Real parameter).
-    pub const SIGMA: u32 = 40;
-    /// `K_o[1..3]` (Real parameters).
-    pub const K_O: u32 = 41;
-    /// `D_o[1..3]` (Real parameters).
-    pub const D_O: u32 = 44;
-    /// `estimator_bandwidth` (Real parameter).
-    pub const ESTIMATOR_BANDWIDTH: u32 = 47;
-    /// `v_eta[1..3]` (Real outputs).
-    pub const V_ETA: u32 = 243;
+pub use law_vars::vr as pvr;
+
+mod law_vars {
+    use super::{DEFAULT_ESTIMATOR_BANDWIDTH, DEFAULT_SIGMA, PbGains};
+    use hierarchical::vars::{EULER, outputs_each};
+
+    fmu_export::variables! {
+        SIGMA = 40: tunable Real "sigma" = DEFAULT_SIGMA,
+            "Coupling sigma of eta_r' = eta_d' - sigma e_eta and v_eta = e_eta' + sigma e_eta (seed 004; small \
+             values let the vehicle vibrate, larger ones improve tracking)",
+            unit "1/s", min 0.0;
+        K_O = 41: tunable Real "K_o"[3] = <[f64; 3]>::from(PbGains::lee().k_o),
+            "Attitude stiffness K_o, {label} (default sigma D_o, the seed's common choice)", labels &EULER,
+            unit "N.m/rad", min 0.0;
+        D_O = 44: tunable Real "D_o"[3] = <[f64; 3]>::from(PbGains::lee().d_o),
+            "Attitude damping D_o, {label} (default 20 J_ii: hover poles at 20 rad/s with the default sigma)",
+            labels &EULER, unit "N.m.s/rad", min 0.0;
+        ESTIMATOR_BANDWIDTH = 47: parameter Real "estimator_bandwidth" = DEFAULT_ESTIMATOR_BANDWIDTH,
+            "Force-channel bandwidth of the connected wrench estimator, for the initialization check that it is \
+             faster than the position loop (seed 004); 0: not checked",
+            unit "rad/s", min 0.0;
+        use [V_ETA = 243] outputs_each(V_ETA, "v_eta", "Sliding variable v_eta = e_eta' + sigma e_eta, {label}",
+            &EULER, "rad/s", |d, i| {
+                let mut dep = d.e_eta(i);
+                for x in d.e_eta_dot(i) {
+                    if !dep.contains(&x) {
+                        dep.push(x);
+                    }
+                }
+                dep
+            });
+    }
 }
 
 /// Default coupling `sigma` \[1/s\].
@@ -109,72 +130,8 @@ impl InnerLaw for PassivityLaw {
         }
     }
 
-    fn variables(deps: &Deps) -> Vec<Variable> {
-        let d = PbGains::lee();
-        let mut t = vec![
-            Variable::tunable(
-                pvr::SIGMA,
-                "sigma",
-                "Coupling sigma of eta_r' = eta_d' - sigma e_eta and v_eta = e_eta' + sigma e_eta (seed 004; small \
-                 values let the vehicle vibrate, larger ones improve tracking)",
-                DEFAULT_SIGMA,
-            )
-            .unit("1/s")
-            .min(0.0),
-        ];
-        t.extend(vector(pvr::K_O, "K_o", 3, |vr, n, i| {
-            Variable::tunable(
-                vr,
-                n,
-                &format!(
-                    "Attitude stiffness K_o, {} (default sigma D_o, the seed's common choice)",
-                    EULER[i]
-                ),
-                d.k_o[i],
-            )
-            .unit("N.m/rad")
-            .min(0.0)
-        }));
-        t.extend(vector(pvr::D_O, "D_o", 3, |vr, n, i| {
-            Variable::tunable(
-                vr,
-                n,
-                &format!(
-                    "Attitude damping D_o, {} (default 20 J_ii: hover poles at 20 rad/s with the default sigma)",
-                    EULER[i]
-                ),
-                d.d_o[i],
-            )
-            .unit("N.m.s/rad")
-            .min(0.0)
-        }));
-        t.push(
-            Variable::parameter(
-                pvr::ESTIMATOR_BANDWIDTH,
-                "estimator_bandwidth",
-                "Force-channel bandwidth of the connected wrench estimator, for the initialization check that it is \
-                 faster than the position loop (seed 004); 0: not checked",
-                d.estimator_bandwidth,
-            )
-            .unit("rad/s")
-            .min(0.0),
-        );
-        t.extend(vector(pvr::V_ETA, "v_eta", 3, |vr, n, i| {
-            let mut dep = deps.e_eta(i);
-            for x in deps.e_eta_dot(i) {
-                if !dep.contains(&x) {
-                    dep.push(x);
-                }
-            }
-            Variable::output(
-                vr,
-                n,
-                &format!("Sliding variable v_eta = e_eta' + sigma e_eta, {}", EULER[i]),
-            )
-            .unit("rad/s")
-            .feedthrough(&dep)
-        }));
-        t
+    fn variables(_deps: &Deps) -> Vec<Variable> {
+        law_vars::table()
     }
 
     fn gains(s: &Store) -> Result<PbGains, String> {
