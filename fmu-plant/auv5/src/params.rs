@@ -5,6 +5,41 @@
 use fmu_export::{Store, Variable};
 use marine::reduced::Auv5;
 
+/// The block's variables, one declaration each, at value references relative to the base.
+mod block {
+    use marine::reduced::Auv5;
+
+    fmu_export::variables! {
+        M11 = 0: parameter Real "m11" = Auv5::remus100().m11,
+            "Inertia in surge including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)",
+            unit "kg", min 1e-9;
+        M22 = 1: parameter Real "m22" = Auv5::remus100().m22,
+            "Inertia in sway including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)",
+            unit "kg", min 1e-9;
+        M33 = 2: parameter Real "m33" = Auv5::remus100().m33,
+            "Inertia in heave including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)",
+            unit "kg", min 1e-9;
+        M55 = 3: parameter Real "m55" = Auv5::remus100().m55,
+            "Inertia in pitch including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)",
+            unit "kg.m2", min 1e-9;
+        M66 = 4: parameter Real "m66" = Auv5::remus100().m66,
+            "Inertia in yaw including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)",
+            unit "kg.m2", min 1e-9;
+        D11 = 5: parameter Real "d11" = Auv5::remus100().d11,
+            "Linear damping in surge, >= 0 (default: REMUS 100 low-speed linear damping)", unit "N.s/m", min 0.0;
+        D22 = 6: parameter Real "d22" = Auv5::remus100().d22,
+            "Linear damping in sway, >= 0 (default: REMUS 100 low-speed linear damping)", unit "N.s/m", min 0.0;
+        D33 = 7: parameter Real "d33" = Auv5::remus100().d33,
+            "Linear damping in heave, >= 0 (default: REMUS 100 low-speed linear damping)", unit "N.s/m", min 0.0;
+        D55 = 8: parameter Real "d55" = Auv5::remus100().d55,
+            "Linear damping in pitch, >= 0 (default: REMUS 100 low-speed linear damping)", unit "N.m.s/rad",
+            min 0.0;
+        D66 = 9: parameter Real "d66" = Auv5::remus100().d66,
+            "Linear damping in yaw, >= 0 (default: REMUS 100 low-speed linear damping)", unit "N.m.s/rad",
+            min 0.0;
+    }
+}
+
 /// The block: ten consecutive Real parameters from `base` (m11, m22, m33, m55, m66, d11, d22,
 /// d33, d55, d66), defaults the REMUS 100 diagonal of [`Auv5::remus100`].
 #[derive(Debug, Clone, Copy)]
@@ -19,50 +54,13 @@ impl DiagonalParams {
 
     /// The variables.
     pub fn variables(&self) -> Vec<Variable> {
-        let d = Auv5::remus100();
-        let b = self.base;
-        let mut t = Vec::new();
-        let mass = [
-            ("m11", "surge", d.m11, "kg"),
-            ("m22", "sway", d.m22, "kg"),
-            ("m33", "heave", d.m33, "kg"),
-            ("m55", "pitch", d.m55, "kg.m2"),
-            ("m66", "yaw", d.m66, "kg.m2"),
-        ];
-        for (i, (n, dof, v, unit)) in mass.into_iter().enumerate() {
-            t.push(
-                Variable::parameter(
-                    b + i as u32,
-                    n,
-                    &format!(
-                        "Inertia in {dof} including added mass (default: REMUS 100, diagonal of M_RB + M_A about CO)"
-                    ),
-                    v,
-                )
-                .unit(unit)
-                .min(1e-9),
-            );
-        }
-        let damp = [
-            ("d11", "surge", d.d11, "N.s/m"),
-            ("d22", "sway", d.d22, "N.s/m"),
-            ("d33", "heave", d.d33, "N.s/m"),
-            ("d55", "pitch", d.d55, "N.m.s/rad"),
-            ("d66", "yaw", d.d66, "N.m.s/rad"),
-        ];
-        for (i, (n, dof, v, unit)) in damp.into_iter().enumerate() {
-            t.push(
-                Variable::parameter(
-                    b + 5 + i as u32,
-                    n,
-                    &format!("Linear damping in {dof}, >= 0 (default: REMUS 100 low-speed linear damping)"),
-                    v,
-                )
-                .unit(unit)
-                .min(0.0),
-            );
-        }
-        t
+        block::table()
+            .into_iter()
+            .map(|mut v| {
+                v.vr += self.base;
+                v
+            })
+            .collect()
     }
 
     /// The model (with `k_theta = 0`), checked: inertias positive, damping finite and `>= 0`.
