@@ -1,56 +1,10 @@
-//! The variable table of the `auv3` FMU. Value references are pinned here. Names are the
-//! horizontal-plane subset of the 6-DOF plant `auv6` (`p[1]`, `p[2]`, `euler[3]`, `nu[1]`,
-//! `nu[2]`, `nu[6]`, `tau[1]`, `tau[2]`, `tau[6]`), so a horizontal-plane controller written for
-//! one connects to the other by name.
+//! The variables of the `auv3` FMU, one declaration each ([`fmu_export::variables!`]). Value
+//! references are pinned. Names are the horizontal-plane subset of the 6-DOF plant `auv6`
+//! (`p[1]`, `p[2]`, `euler[3]`, `nu[1]`, `nu[2]`, `nu[6]`, `tau[1]`, `tau[2]`, `tau[6]`), so a
+//! horizontal-plane controller written for one connects to the other by name.
 
 use fmu_export::Variable;
 use marine::reduced::{FORMATION_D, FORMATION_M};
-
-/// Value references (per base type).
-pub mod vr {
-    // Real parameters
-    pub const M11: u32 = 0;
-    pub const M22: u32 = 1;
-    pub const M33: u32 = 2;
-    pub const D11: u32 = 3;
-    pub const D22: u32 = 4;
-    pub const D33: u32 = 5;
-    pub const H_MAX: u32 = 6;
-    pub const X0: u32 = 7;
-    pub const Y0: u32 = 8;
-    pub const PSI0: u32 = 9;
-    pub const U0: u32 = 10;
-    pub const V0: u32 = 11;
-    pub const R0: u32 = 12;
-    // Real inputs
-    pub const TAU_X: u32 = 100;
-    pub const TAU_Y: u32 = 101;
-    pub const TAU_N: u32 = 102;
-    pub const TAU_D_X: u32 = 103;
-    pub const TAU_D_Y: u32 = 104;
-    pub const TAU_D_N: u32 = 105;
-    pub const B_N: u32 = 106;
-    pub const B_E: u32 = 107;
-    pub const V_C_N: u32 = 108;
-    pub const V_C_E: u32 = 109;
-    // Real outputs
-    pub const X: u32 = 200;
-    pub const Y: u32 = 201;
-    pub const PSI: u32 = 202;
-    pub const U: u32 = 203;
-    pub const V: u32 = 204;
-    pub const R: u32 = 205;
-    pub const V_NORTH: u32 = 206;
-    pub const V_EAST: u32 = 207;
-    pub const ENERGY: u32 = 208;
-    pub const U_DOT: u32 = 209;
-    pub const V_DOT: u32 = 210;
-    pub const R_DOT: u32 = 211;
-    pub const U_R: u32 = 212;
-    pub const V_R: u32 = 213;
-    // Integer parameters
-    pub const DATA_SET: u32 = 0;
-}
 
 /// The names of the plant's state outputs that horizontal-plane controllers read:
 /// position north/east, heading, surge, sway, yaw rate.
@@ -115,153 +69,60 @@ pub fn diagonal_parameters(vrs: [u32; 6], context: &str) -> Vec<Variable> {
     t
 }
 
-/// The table.
-pub fn table() -> Vec<Variable> {
-    use vr::*;
-    let mut t = Vec::new();
-    t.extend(diagonal_parameters([M11, M22, M33, D11, D22, D33], ", data_set 0"));
-    t.push(
-        Variable::parameter(
-            H_MAX,
-            "h_max",
-            "Longest internal RK4 step; each communication step is split into equal substeps no longer than this",
-            0.01,
-        )
-        .unit("s")
-        .min(1e-6),
-    );
-    t.push(Variable::parameter(X0, "p0[1]", "Initial position north (world x)", 0.0).unit("m"));
-    t.push(Variable::parameter(Y0, "p0[2]", "Initial position east (world y)", 0.0).unit("m"));
-    t.push(Variable::parameter(PSI0, "euler0[3]", "Initial heading psi (from north towards east)", 0.0).unit("rad"));
-    t.push(
-        Variable::parameter(
-            U0,
-            "nu0[1]",
-            "Initial surge speed relative to the water u_r (= u without current)",
-            0.0,
-        )
-        .unit("m/s"),
-    );
-    t.push(Variable::parameter(V0, "nu0[2]", "Initial sway speed relative to the water v_r", 0.0).unit("m/s"));
-    t.push(Variable::parameter(R0, "nu0[6]", "Initial yaw rate r", 0.0).unit("rad/s"));
-    t.push(
-        Variable::parameter(
-            DATA_SET,
-            "data_set",
-            "0: diagonal M = diag(m11, m22, m33), D = diag(d11, d22, d33) from the parameters (default: formation papers 1.412, 1.982, \
-             0.354 / 3.436, 12.99, 0.864); 1: CyberShip II (Skjetne, Fossen, Kokotovic 2005) with its nonlinear damping",
-            0,
-        )
-        .min(0.0)
-        .max(1.0),
-    );
-    let inputs = [
-        (TAU_X, "tau[1]", "Control surge force X, body frame", "N"),
-        (
-            TAU_Y,
-            "tau[2]",
-            "Control sway force Y, body frame (0 for the underactuated vehicle of seed 003)",
-            "N",
-        ),
-        (TAU_N, "tau[6]", "Control yaw moment N", "N.m"),
-        (
-            TAU_D_X,
-            "tau_d[1]",
-            "Bounded unknown disturbance surge force w1, body frame (seed 003 sec. 4.1)",
-            "N",
-        ),
-        (
-            TAU_D_Y,
-            "tau_d[2]",
-            "Bounded unknown disturbance sway force w2, body frame",
-            "N",
-        ),
-        (TAU_D_N, "tau_d[6]", "Bounded unknown disturbance yaw moment w3", "N.m"),
-        (
-            B_N,
-            "b[1]",
-            "Disturbance force in the world frame, north (seed 003 sec. 4.2: R^T(psi) b)",
-            "N",
-        ),
-        (B_E, "b[2]", "Disturbance force in the world frame, east", "N"),
-        (
-            V_C_N,
-            "v_c[1]",
-            "Ocean current velocity north, world frame (constant irrotational current: the dynamics act on nu_r = nu - R^T v_c)",
-            "m/s",
-        ),
-        (V_C_E, "v_c[2]", "Ocean current velocity east, world frame", "m/s"),
-    ];
-    for (vr, n, what, unit) in inputs {
-        t.push(Variable::input(vr, n, what, 0.0).unit(unit));
-    }
-    let current: &[&str] = &["v_c[1]", "v_c[2]"];
-    let outputs = [
-        (X, "p[1]", "Position north (world x)", "m", &[][..]),
-        (Y, "p[2]", "Position east (world y)", "m", &[]),
-        (PSI, "euler[3]", "Heading (yaw) psi, wrapped to [-pi, pi]", "rad", &[]),
-        (
-            U,
-            "nu[1]",
-            "Surge speed over ground u = u_r + (R^T v_c)_1, body frame",
-            "m/s",
-            current,
-        ),
-        (
-            V,
-            "nu[2]",
-            "Sway speed over ground v = v_r + (R^T v_c)_2, body frame",
-            "m/s",
-            current,
-        ),
-        (R, "nu[6]", "Yaw rate r", "rad/s", &[]),
-        (
-            V_NORTH,
-            "v_world[1]",
-            "Velocity over ground north",
-            "m/s",
-            &current[..1],
-        ),
-        (V_EAST, "v_world[2]", "Velocity over ground east", "m/s", &current[1..]),
-        (
-            ENERGY,
-            "energy",
-            "Kinetic energy relative to the water 1/2 nu_r^T M nu_r",
-            "J",
-            &[],
-        ),
-        (
-            U_R,
-            "nu_r[1]",
-            "Surge speed relative to the water u_r, body frame",
-            "m/s",
-            &[],
-        ),
-        (
-            V_R,
-            "nu_r[2]",
-            "Sway speed relative to the water v_r, body frame",
-            "m/s",
-            &[],
-        ),
-    ];
-    for (vr, n, what, unit, dep) in outputs {
-        t.push(Variable::output(vr, n, what).unit(unit).feedthrough(dep));
-    }
-    let all: Vec<&str> = vec![
-        "tau[1]", "tau[2]", "tau[6]", "tau_d[1]", "tau_d[2]", "tau_d[6]", "b[1]", "b[2]", "v_c[1]", "v_c[2]",
-    ];
-    for (vr, n, what, unit) in [
-        (
-            U_DOT,
-            "nu_dot[1]",
-            "Surge acceleration du/dt (over ground, body frame)",
-            "m/s2",
-        ),
-        (V_DOT, "nu_dot[2]", "Sway acceleration dv/dt", "m/s2"),
-        (R_DOT, "nu_dot[6]", "Yaw acceleration dr/dt", "rad/s2"),
-    ] {
-        t.push(Variable::output(vr, n, what).unit(unit).feedthrough(&all));
-    }
-    t
+/// Every input: the accelerations depend on all of them directly.
+const ALL_INPUTS: &[&str] = &["tau", "tau_d", "b", "v_c"];
+
+fmu_export::variables! {
+    use [M11 = 0, M22 = 1, M33 = 2, D11 = 3, D22 = 4, D33 = 5]
+        diagonal_parameters([M11, M22, M33, D11, D22, D33], ", data_set 0");
+    H_MAX = 6: parameter Real "h_max" = 0.01,
+        "Longest internal RK4 step; each communication step is split into equal substeps no longer than this",
+        unit "s", min 1e-6;
+    X0 = 7: parameter Real "p0[1]" = 0.0, "Initial position north (world x)", unit "m";
+    Y0 = 8: parameter Real "p0[2]" = 0.0, "Initial position east (world y)", unit "m";
+    PSI0 = 9: parameter Real "euler0[3]" = 0.0, "Initial heading psi (from north towards east)", unit "rad";
+    U0 = 10: parameter Real "nu0[1]" = 0.0, "Initial surge speed relative to the water u_r (= u without current)",
+        unit "m/s";
+    V0 = 11: parameter Real "nu0[2]" = 0.0, "Initial sway speed relative to the water v_r", unit "m/s";
+    R0 = 12: parameter Real "nu0[6]" = 0.0, "Initial yaw rate r", unit "rad/s";
+    DATA_SET = 0: parameter Integer "data_set" = 0,
+        "0: diagonal M = diag(m11, m22, m33), D = diag(d11, d22, d33) from the parameters (default: formation papers \
+         1.412, 1.982, 0.354 / 3.436, 12.99, 0.864); 1: CyberShip II (Skjetne, Fossen, Kokotovic 2005) with its \
+         nonlinear damping",
+        min 0.0, max 1.0;
+
+    TAU_X = 100: input Real "tau[1]" = 0.0, "Control surge force X, body frame", unit "N";
+    TAU_Y = 101: input Real "tau[2]" = 0.0,
+        "Control sway force Y, body frame (0 for the underactuated vehicle of seed 003)", unit "N";
+    TAU_N = 102: input Real "tau[6]" = 0.0, "Control yaw moment N", unit "N.m";
+    TAU_D_X = 103: input Real "tau_d[1]" = 0.0,
+        "Bounded unknown disturbance surge force w1, body frame (seed 003 sec. 4.1)", unit "N";
+    TAU_D_Y = 104: input Real "tau_d[2]" = 0.0, "Bounded unknown disturbance sway force w2, body frame", unit "N";
+    TAU_D_N = 105: input Real "tau_d[6]" = 0.0, "Bounded unknown disturbance yaw moment w3", unit "N.m";
+    B_N = 106: input Real "b[1]" = 0.0,
+        "Disturbance force in the world frame, north (seed 003 sec. 4.2: R^T(psi) b)", unit "N";
+    B_E = 107: input Real "b[2]" = 0.0, "Disturbance force in the world frame, east", unit "N";
+    V_C_N = 108: input Real "v_c[1]" = 0.0,
+        "Ocean current velocity north, world frame (constant irrotational current: the dynamics act on \
+         nu_r = nu - R^T v_c)",
+        unit "m/s";
+    V_C_E = 109: input Real "v_c[2]" = 0.0, "Ocean current velocity east, world frame", unit "m/s";
+
+    X = 200: output Real "p[1]", "Position north (world x)", unit "m";
+    Y = 201: output Real "p[2]", "Position east (world y)", unit "m";
+    PSI = 202: output Real "euler[3]", "Heading (yaw) psi, wrapped to [-pi, pi]", unit "rad";
+    U = 203: output Real "nu[1]", "Surge speed over ground u = u_r + (R^T v_c)_1, body frame", unit "m/s",
+        feeds &["v_c"];
+    V = 204: output Real "nu[2]", "Sway speed over ground v = v_r + (R^T v_c)_2, body frame", unit "m/s",
+        feeds &["v_c"];
+    R = 205: output Real "nu[6]", "Yaw rate r", unit "rad/s";
+    V_NORTH = 206: output Real "v_world[1]", "Velocity over ground north", unit "m/s", feeds &["v_c[1]"];
+    V_EAST = 207: output Real "v_world[2]", "Velocity over ground east", unit "m/s", feeds &["v_c[2]"];
+    ENERGY = 208: output Real "energy", "Kinetic energy relative to the water 1/2 nu_r^T M nu_r", unit "J";
+    U_R = 212: output Real "nu_r[1]", "Surge speed relative to the water u_r, body frame", unit "m/s";
+    V_R = 213: output Real "nu_r[2]", "Sway speed relative to the water v_r, body frame", unit "m/s";
+    U_DOT = 209: output Real "nu_dot[1]", "Surge acceleration du/dt (over ground, body frame)", unit "m/s2",
+        feeds ALL_INPUTS;
+    V_DOT = 210: output Real "nu_dot[2]", "Sway acceleration dv/dt", unit "m/s2", feeds ALL_INPUTS;
+    R_DOT = 211: output Real "nu_dot[6]", "Yaw acceleration dr/dt", unit "rad/s2", feeds ALL_INPUTS;
 }
