@@ -59,10 +59,14 @@ fn store_value(store: &Store, v: &Variable) -> crate::Value {
 
 /// Everything an FMU state snapshot holds.
 #[derive(Debug, Clone)]
-pub struct Core<M> {
+pub struct Core<M: Model> {
     state: State,
     store: Store,
     model: M,
+    /// The model's configuration, built from the store's parameters at initialization (and
+    /// rebuilt after a tunable change); `None` before, and in a deserialized state until it is
+    /// first used.
+    cfg: Option<M::Config>,
     time: i64,
     stop: Option<i64>,
     /// Values were set since outputs were last computed.
@@ -135,6 +139,7 @@ fn described<M: Model>() -> Result<(Arc<Table>, String), String> {
 /// function. On a failure, the tick reached (the failed substep's start) and the error.
 pub(crate) fn substeps<M: Model>(
     model: &mut M,
+    cfg: &M::Config,
     store: &mut Store,
     ctx: &mut Ctx<'_>,
     start: i64,
@@ -144,7 +149,9 @@ pub(crate) fn substeps<M: Model>(
     let mut b0 = start;
     for k in 1..=n {
         let b1 = ticks::substep_boundary(start, end, k, n);
-        model.step(store, ticks::to_secs(b0), ticks::to_secs(b1 - b0), ctx).map_err(|e| (b0, e))?;
+        model
+            .step(cfg, store, ticks::to_secs(b0), ticks::to_secs(b1 - b0), ctx)
+            .map_err(|e| (b0, e))?;
         b0 = b1;
     }
     Ok(())
@@ -228,6 +235,7 @@ impl<M: Model> Instance<M> {
                 state: State::Instantiated,
                 store,
                 model,
+                cfg: None,
                 time: 0,
                 stop: None,
                 dirty: true,
@@ -322,6 +330,33 @@ impl<M: Model> Instance<M> {
         )
     }
 
+    /// The configuration, built now if the state was restored from bytes since.
+    fn configured(&mut self) -> Result<(), Fault> {
+        if self.core.cfg.is_none() {
+            let mut ctx = Ctx {
+                logger: &mut self.logger,
+                resources: self.resources.as_deref(),
+            };
+            self.core.cfg = Some(M::configure(&self.core.store, &mut ctx)?);
+        }
+        Ok(())
+    }
+
+    /// The model, its configuration, its values and a context, for one call into the model.
+    fn parts(&mut self) -> Result<(Ctx<'_>, &mut M, &M::Config, &mut Store), Fault> {
+        self.configured()?;
+        let cfg = self.core.cfg.as_ref().expect("configured");
+        Ok((
+            Ctx {
+                logger: &mut self.logger,
+                resources: self.resources.as_deref(),
+            },
+            &mut self.core.model,
+            cfg,
+            &mut self.core.store,
+        ))
+    }
+
     /// `fmi2SetupExperiment`.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Fault> {
         let s = ticks::from_secs(start).map_err(|e| Fault::error(format!("fmi2SetupExperiment: startTime: {e}")))?;
@@ -353,7 +388,9 @@ impl<M: Model> Instance<M> {
     fn initialize_if_needed(&mut self) -> Result<(), Fault> {
         if !self.core.initialized || self.core.dirty {
             let (mut ctx, model, store) = self.ctx();
-            model.initialize(store, &mut ctx)?;
+            let cfg = M::configure(store, &mut ctx)?;
+            model.initialize(&cfg, store, &mut ctx)?;
+            self.core.cfg = Some(cfg);
             // Initialized only with finite outputs: otherwise the next get and
             // fmi2ExitInitializationMode initialize again and refuse again.
             self.check_outputs_finite("initialization")?;
@@ -382,6 +419,7 @@ impl<M: Model> Instance<M> {
         self.core = Core {
             state: State::Instantiated,
             model: M::new(&store),
+            cfg: None,
             store,
             time: 0,
             stop: None,
@@ -437,7 +475,9 @@ impl<M: Model> Instance<M> {
         self.core.dirty = true;
         if tunable_changed && self.core.state == State::StepComplete {
             let (mut ctx, model, store) = self.ctx();
-            model.parameters_changed(store, &mut ctx)?;
+            let cfg = M::configure(store, &mut ctx)?;
+            model.parameters_changed(&cfg, store, &mut ctx)?;
+            self.core.cfg = Some(cfg);
         }
         Ok(())
     }
@@ -525,7 +565,8 @@ impl<M: Model> Instance<M> {
             State::InitializationMode => self.initialize_if_needed(),
             State::StepComplete if self.core.dirty => {
                 let t = ticks::to_secs(self.core.time);
-                self.core.model.outputs(&mut self.core.store, t);
+                let (_, model, cfg, store) = self.parts()?;
+                model.outputs(cfg, store, t);
                 // New inputs reach outputs through direct feedthrough: refuse to hand out a
                 // non-finite result as if it were a value, and stay dirty so that the next
                 // get refuses again instead of answering fmi2OK with the same value.
@@ -639,7 +680,11 @@ impl<M: Model> Instance<M> {
                 ticks::to_secs(stop)
             )));
         }
-        let max_step = self.core.model.max_step(&self.core.store);
+        self.configured()?;
+        let max_step = {
+            let cfg = self.core.cfg.as_ref().expect("configured");
+            self.core.model.max_step(cfg, &self.core.store)
+        };
         let n = ticks::substeps(start, end, max_step);
         let limit = self.core.store.integer[self.max_substeps_vr as usize].max(1) as u64;
         if n > limit {
@@ -650,13 +695,14 @@ impl<M: Model> Instance<M> {
                 describe::MAX_SUBSTEPS
             )));
         }
-        let (mut ctx, model, store) = self.ctx();
-        if let Err((reached, e)) = substeps(model, store, &mut ctx, start, end, n) {
+        let (mut ctx, model, cfg, store) = self.parts()?;
+        if let Err((reached, e)) = substeps(model, cfg, store, &mut ctx, start, end, n) {
             self.core.time = reached;
             return Err(e.into());
         }
+        let (_, model, cfg, store) = self.parts()?;
+        model.outputs(cfg, store, ticks::to_secs(end));
         self.core.time = end;
-        self.core.model.outputs(&mut self.core.store, ticks::to_secs(end));
         self.core.dirty = false;
         self.check_outputs_finite("fmi2DoStep")
     }
@@ -820,6 +866,7 @@ impl<M: Model> Instance<M> {
             state,
             store,
             model,
+            cfg: None,
             time,
             stop: has_stop.then_some(stop),
             dirty,

@@ -91,43 +91,73 @@ impl std::error::Error for ModelError {}
 /// The model never sees a raw pointer. Values of parameters, inputs and outputs live in
 /// a [`Store`] indexed by value reference; the model keeps only its internal state
 /// (continuous states, caches) in `Self`, which must be `Clone` (FMU state get/set) and
-/// serializable through [`Model::save`] / [`Model::load`].
+/// serializable through [`Model::save`] / [`Model::load`]. What it derives from its
+/// parameters is its [`Model::Config`]: the layer builds it at initialization and hands it to
+/// every later call, so no model runs unconfigured and none keeps an `Option` for it.
 pub trait Model: Clone + 'static {
+    /// What the model derives from its parameters (checked gains, built matrices, a parsed
+    /// schedule), built by [`Model::configure`]; `()` for a model that needs none.
+    type Config: Clone + std::fmt::Debug + 'static;
+
     /// Static facts: identifier, name, default experiment, documentation.
     fn info() -> ModelInfo;
 
     /// The variable table, with explicitly pinned value references.
     fn variables() -> Vec<Variable>;
 
-    /// A model holding the start values of `store` (after `fmi2Instantiate` and `fmi2Reset`).
+    /// Checks the parameters in `store` and derives the configuration. Called whenever
+    /// initialization computes the outputs, again after a tunable parameter changed, and when
+    /// a restored (deserialized) FMU state is first used, so it must depend on the parameters
+    /// only.
+    fn configure(store: &Store, ctx: &mut Ctx<'_>) -> Result<Self::Config, ModelError>;
+
+    /// A model holding the start values of `store` (after `fmi2Instantiate` and `fmi2Reset`,
+    /// and before a serialized state is loaded into it).
     fn new(store: &Store) -> Self;
 
-    /// Validates parameters, derives the initial state from them and computes the
-    /// outputs. Called in initialization mode whenever values were set and outputs are
-    /// read, and once at `fmi2ExitInitializationMode`, so it must be idempotent.
-    fn initialize(&mut self, store: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError>;
+    /// Derives the initial state from the parameters and computes the outputs (it may check
+    /// initial conditions and log what it finds). Called in initialization mode whenever values
+    /// were set and outputs are read, and once at `fmi2ExitInitializationMode`, so it must be
+    /// idempotent.
+    fn initialize(&mut self, cfg: &Self::Config, store: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError>;
 
     /// Advances the state from time `t` by `dt` (0 < dt <= [`Model::max_step`]), reading
     /// inputs from `store`. Outputs are computed afterwards by [`Model::outputs`].
-    fn step(&mut self, store: &mut Store, t: f64, dt: f64, ctx: &mut Ctx<'_>) -> Result<(), ModelError>;
+    fn step(
+        &mut self,
+        cfg: &Self::Config,
+        store: &mut Store,
+        t: f64,
+        dt: f64,
+        ctx: &mut Ctx<'_>,
+    ) -> Result<(), ModelError>;
 
     /// Computes every output from the state and the current inputs at time `t`.
-    fn outputs(&mut self, store: &mut Store, t: f64);
+    fn outputs(&mut self, cfg: &Self::Config, store: &mut Store, t: f64);
 
     /// The longest internal step [s]; the communication step is split into equal
     /// substeps no longer than this.
-    fn max_step(&self, _store: &Store) -> f64 {
+    fn max_step(&self, _cfg: &Self::Config, _store: &Store) -> f64 {
         f64::INFINITY
     }
 
-    /// A tunable parameter changed after initialization.
-    fn parameters_changed(&mut self, _store: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+    /// A tunable parameter changed after initialization; `cfg` is already rebuilt from the new
+    /// values by [`Model::configure`].
+    fn parameters_changed(
+        &mut self,
+        _cfg: &Self::Config,
+        _store: &mut Store,
+        _ctx: &mut Ctx<'_>,
+    ) -> Result<(), ModelError> {
         Ok(())
     }
 
-    /// Writes the internal state (not the store, which the layer saves itself).
-    fn save(&self, w: &mut StateWriter);
+    /// Writes the internal state (not the store, which the layer saves itself, nor the
+    /// configuration, which is rebuilt from it). Nothing, for a stateless model.
+    fn save(&self, _w: &mut StateWriter) {}
 
     /// Reads what [`Model::save`] wrote.
-    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), state::StateError>;
+    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), state::StateError> {
+        Ok(())
+    }
 }

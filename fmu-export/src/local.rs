@@ -16,6 +16,9 @@ use crate::{Ctx, Kind, Logger, Model, ModelError, Store, Table};
 pub struct Local<M: Model> {
     /// The model.
     pub model: M,
+    /// Its configuration ([`Model::configure`] at initialization and after
+    /// [`Local::parameters_changed`]).
+    pub cfg: M::Config,
     /// Its values, by value reference.
     pub store: Store,
     /// Its variable table.
@@ -36,15 +39,15 @@ impl<M: Model> Local<M> {
         set(&mut store);
         let mut model = M::new(&store);
         let mut logger = Logger::new(None, true);
-        model.initialize(
-            &mut store,
-            &mut Ctx {
-                logger: &mut logger,
-                resources: None,
-            },
-        )?;
+        let mut ctx = Ctx {
+            logger: &mut logger,
+            resources: None,
+        };
+        let cfg = M::configure(&store, &mut ctx)?;
+        model.initialize(&cfg, &mut store, &mut ctx)?;
         Ok(Local {
             model,
+            cfg,
             store,
             table,
             logger,
@@ -61,19 +64,21 @@ impl<M: Model> Local<M> {
         if end <= start {
             return Err(ModelError::Error(format!("step h = {h} s is shorter than one tick")));
         }
-        let n = crate::ticks::substeps(start, end, self.model.max_step(&self.store));
+        let n = crate::ticks::substeps(start, end, self.model.max_step(&self.cfg, &self.store));
         let mut ctx = Ctx {
             logger: &mut self.logger,
             resources: None,
         };
-        if let Err((reached, e)) = crate::instance::substeps(&mut self.model, &mut self.store, &mut ctx, start, end, n) {
+        if let Err((reached, e)) =
+            crate::instance::substeps(&mut self.model, &self.cfg, &mut self.store, &mut ctx, start, end, n)
+        {
             self.ticks = reached;
             self.time = crate::ticks::to_secs(reached);
             return Err(e);
         }
         self.ticks = end;
         self.time = crate::ticks::to_secs(end);
-        self.model.outputs(&mut self.store, self.time);
+        self.model.outputs(&self.cfg, &mut self.store, self.time);
         match crate::instance::non_finite_output(&self.table, &self.store) {
             None => Ok(()),
             Some((name, x)) => Err(ModelError::Discard(format!(
@@ -86,20 +91,19 @@ impl<M: Model> Local<M> {
     /// Tells the model that tunable parameters changed in `store` (as `fmi2SetReal` on a
     /// tunable parameter after initialization does), then recomputes the outputs.
     pub fn parameters_changed(&mut self) -> Result<(), ModelError> {
-        self.model.parameters_changed(
-            &mut self.store,
-            &mut Ctx {
-                logger: &mut self.logger,
-                resources: None,
-            },
-        )?;
+        let mut ctx = Ctx {
+            logger: &mut self.logger,
+            resources: None,
+        };
+        self.cfg = M::configure(&self.store, &mut ctx)?;
+        self.model.parameters_changed(&self.cfg, &mut self.store, &mut ctx)?;
         self.refresh();
         Ok(())
     }
 
     /// Recomputes the outputs after inputs changed (direct feedthrough).
     pub fn refresh(&mut self) {
-        self.model.outputs(&mut self.store, self.time);
+        self.model.outputs(&self.cfg, &mut self.store, self.time);
     }
 
     /// Panics, showing the messages kept, unless one of them contains `needle` (for tests
@@ -146,7 +150,7 @@ impl<M: Model> Local<M> {
         for input in vars.iter().filter(|v| real(v, Causality::Input)) {
             let mut s = self.store.clone();
             s.real[input.vr as usize] += 1e-4;
-            self.model.clone().outputs(&mut s, self.time);
+            self.model.clone().outputs(&self.cfg, &mut s, self.time);
             for out in &outputs {
                 let (was, now) = (base[out.vr as usize], s.real[out.vr as usize]);
                 let moved = (now - was).abs() > 1e-13 * was.abs().max(1.0);
@@ -171,7 +175,7 @@ impl<M: Model> Local<M> {
     /// at the current point, how many inputs move it, its value and whether it declares
     /// any input, for the caller's own assertions.
     pub fn feedthrough_reactions(&mut self) -> Vec<Reaction> {
-        self.model.outputs(&mut self.store, self.time);
+        self.model.outputs(&self.cfg, &mut self.store, self.time);
         let base = &self.store.real;
         let vars = self.table.variables();
         let real = |v: &&crate::Variable, c: Causality| v.causality == c && v.start.kind() == Kind::Real;
@@ -188,7 +192,7 @@ impl<M: Model> Local<M> {
         for input in vars.iter().filter(|v| real(v, Causality::Input)) {
             let mut s = self.store.clone();
             s.real[input.vr as usize] += 1e-4;
-            self.model.clone().outputs(&mut s, self.time);
+            self.model.clone().outputs(&self.cfg, &mut s, self.time);
             for (out, r) in outputs.iter().zip(reactions.iter_mut()) {
                 let (was, now) = (base[out.vr as usize], s.real[out.vr as usize]);
                 if (now - was).abs() > 1e-13 * was.abs().max(1.0) {

@@ -28,6 +28,8 @@ const PANIC: u32 = 0;
 const LABEL: u32 = 0;
 
 impl Model for Probe {
+    type Config = f64;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "probe",
@@ -53,19 +55,22 @@ impl Model for Probe {
             Variable::parameter(LABEL, "label", "string", "hello"),
         ]
     }
-    fn new(_s: &Store) -> Self {
-        Probe { x: 0.0, substeps: 0 }
-    }
-    fn initialize(&mut self, s: &mut Store, _c: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.x = 0.0;
-        self.substeps = 0;
+    fn configure(s: &Store, _c: &mut Ctx<'_>) -> Result<f64, ModelError> {
         if s.integer[N as usize] == 7 {
             return Err(ModelError::Error("n = 7 is refused".into()));
         }
-        self.outputs(s, 0.0);
+        Ok(s.real[DT_MAX as usize])
+    }
+    fn new(_s: &Store) -> Self {
+        Probe { x: 0.0, substeps: 0 }
+    }
+    fn initialize(&mut self, dt_max: &f64, s: &mut Store, _c: &mut Ctx<'_>) -> Result<(), ModelError> {
+        self.x = 0.0;
+        self.substeps = 0;
+        self.outputs(dt_max, s, 0.0);
         Ok(())
     }
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _c: &mut Ctx<'_>) -> Result<(), ModelError> {
+    fn step(&mut self, _: &f64, s: &mut Store, _t: f64, dt: f64, _c: &mut Ctx<'_>) -> Result<(), ModelError> {
         if s.boolean[PANIC as usize] {
             panic!("model bug on purpose");
         }
@@ -73,13 +78,14 @@ impl Model for Probe {
         self.substeps += 1;
         Ok(())
     }
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, _: &f64, s: &mut Store, _t: f64) {
         s.real[X as usize] = self.x;
         s.real[Y as usize] = s.real[GAIN as usize] * s.real[U as usize];
         s.integer[SUBSTEPS as usize] = self.substeps;
     }
-    fn max_step(&self, s: &Store) -> f64 {
-        s.real[DT_MAX as usize]
+    /// The configuration is the maximum step, read once at initialization.
+    fn max_step(&self, dt_max: &f64, _s: &Store) -> f64 {
+        *dt_max
     }
     fn save(&self, w: &mut StateWriter) {
         w.f64(self.x);

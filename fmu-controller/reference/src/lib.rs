@@ -26,7 +26,7 @@ pub mod minsnap;
 pub mod trajectory;
 mod vars;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
 
 use minsnap::MinSnap;
 use trajectory::Flat;
@@ -95,11 +95,9 @@ impl Trajectory {
     }
 }
 
-/// The reference-trajectory model (stateless).
+/// The reference-trajectory model (stateless: its configuration is the [`Trajectory`]).
 #[derive(Debug, Clone)]
-pub struct Reference {
-    traj: Option<Trajectory>,
-}
+pub struct Reference;
 
 impl Reference {
     /// Writes every output for time `t` \[s\].
@@ -120,6 +118,8 @@ impl Reference {
 }
 
 impl Model for Reference {
+    type Config = Trajectory;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "reference",
@@ -138,17 +138,16 @@ impl Model for Reference {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        // Rebuilt from the parameters, so a deserialized FMU state (store restored, model
-        // new) is complete: the model itself has nothing to save.
-        Reference {
-            traj: Trajectory::from_store(store).ok(),
-        }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Trajectory, ModelError> {
+        Trajectory::from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let traj = Trajectory::from_store(s).map_err(ModelError::Error)?;
-        match &traj {
+    fn new(_store: &Store) -> Self {
+        Reference
+    }
+
+    fn initialize(&mut self, traj: &Trajectory, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        match traj {
             Trajectory::Seed002 { blend_time, .. } if *blend_time == 0.0 => ctx.warn(
                 "trajectory 3 with blend_time = 0: the reference jumps at t_switch (position by 0.05 m, velocity by \
                  0.5 m/s) and its derivatives are not consistent there",
@@ -162,30 +161,25 @@ impl Model for Reference {
             _ => {}
         }
         // Model::initialize has no start time; outputs are those at t = 0 until the first step.
-        Self::write(&traj, s, 0.0);
-        self.traj = Some(traj);
+        Self::write(traj, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.traj.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(
+        &mut self,
+        _: &Trajectory,
+        _s: &mut Store,
+        _t: f64,
+        _dt: f64,
+        _ctx: &mut Ctx<'_>,
+    ) -> Result<(), ModelError> {
         Ok(())
     }
 
     /// The tunable `p_set` and `psi_set` are read at every evaluation, so the default
     /// `parameters_changed` (nothing to rebuild) is right.
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        if let Some(traj) = &self.traj {
-            Self::write(traj, s, t);
-        }
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
+    fn outputs(&mut self, traj: &Trajectory, s: &mut Store, t: f64) {
+        Self::write(traj, s, t);
     }
 }
 

@@ -7,25 +7,37 @@ use fmu_export::{Instance, Logger, Table, describe};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
+/// A reference model with its configuration.
+#[derive(Debug)]
+struct Configured {
+    m: Reference,
+    cfg: Trajectory,
+}
+
+impl Configured {
+    fn outputs(&mut self, s: &mut Store, t: f64) {
+        self.m.outputs(&self.cfg, s, t);
+    }
+}
+
 /// A reference model configured by `set`, initialized.
-fn model(set: impl FnOnce(&mut Store)) -> Result<(Reference, Store, Logger), ModelError> {
+fn model(set: impl FnOnce(&mut Store)) -> Result<(Configured, Store, Logger), ModelError> {
     let table = Table::new(Reference::variables()).unwrap();
     let mut s = table.start_store();
     set(&mut s);
     let mut m = Reference::new(&s);
     let mut log = Logger::new(None, false);
-    m.initialize(
-        &mut s,
-        &mut Ctx {
-            logger: &mut log,
-            resources: None,
-        },
-    )?;
-    Ok((m, s, log))
+    let mut ctx = Ctx {
+        logger: &mut log,
+        resources: None,
+    };
+    let cfg = Reference::configure(&s, &mut ctx)?;
+    m.initialize(&cfg, &mut s, &mut ctx)?;
+    Ok((Configured { m, cfg }, s, log))
 }
 
 /// All Real outputs at time `t`, as (name, vr) pairs in the order of `OUTPUT_CHAINS`.
-fn outputs_at(m: &mut Reference, s: &mut Store, t: f64) -> Vec<f64> {
+fn outputs_at(m: &mut Configured, s: &mut Store, t: f64) -> Vec<f64> {
     m.outputs(s, t);
     s.real.clone()
 }
@@ -52,7 +64,7 @@ fn chains() -> Vec<(u32, u32)> {
 const FD8: [f64; 4] = [4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0];
 
 /// Checks every chain at time `t` with step `h`; returns the worst relative error.
-fn check_derivatives(m: &mut Reference, s: &mut Store, t: f64, h: f64) -> f64 {
+fn check_derivatives(m: &mut Configured, s: &mut Store, t: f64, h: f64) -> f64 {
     let at = outputs_at(m, s, t);
     let plus: Vec<Vec<f64>> = (1..=4).map(|k| outputs_at(m, s, t + k as f64 * h)).collect();
     let minus: Vec<Vec<f64>> = (1..=4).map(|k| outputs_at(m, s, t - k as f64 * h)).collect();
@@ -140,7 +152,7 @@ fn seed001_helix_values() {
 }
 
 /// Outputs left and right of `t` (at `t -+ eps`).
-fn limits(m: &mut Reference, s: &mut Store, t: f64, eps: f64) -> (Vec<f64>, Vec<f64>) {
+fn limits(m: &mut Configured, s: &mut Store, t: f64, eps: f64) -> (Vec<f64>, Vec<f64>) {
     (outputs_at(m, s, t - eps), outputs_at(m, s, t + eps))
 }
 

@@ -36,10 +36,6 @@ pub struct Lag {
     y: [f64; CHANNELS],
 }
 
-fn tau(s: &Store) -> Result<f64, ModelError> {
-    s.positive(vr::TAU, "tau").map_err(ModelError::Error)
-}
-
 const DOC: &str = "<h2>Equations</h2>\
 <pre>y_i' = (u_i - y_i) / tau,  y_i(0) = y0_i,  i = 1..8        (1/(tau s + 1) per channel)\n\
 y(t+h) = u + (y(t) - u) exp(-h/tau)   (exact for u held over the step)</pre>\
@@ -49,6 +45,9 @@ actuator or sensor dynamics the seeds' laws neglect, between two FMUs of a syste
 channels carry no unit (they pass whatever the connected variables are); tau is in seconds.</p>";
 
 impl Model for Lag {
+    /// The time constant `tau` [s], checked positive.
+    type Config = f64;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "lag",
@@ -66,27 +65,29 @@ impl Model for Lag {
         table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<f64, ModelError> {
+        s.positive(vr::TAU, "tau").map_err(ModelError::Error)
+    }
+
     fn new(store: &Store) -> Self {
         Lag { y: store.get(var::Y0) }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        tau(s)?;
+    fn initialize(&mut self, tau: &f64, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.y = s.get(var::Y0);
-        self.outputs(s, 0.0);
+        self.outputs(tau, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let decay = (-dt / tau(s)?).exp();
+    fn step(&mut self, tau: &f64, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let decay = (-dt / tau).exp();
         for (y, u) in self.y.iter_mut().zip(s.get(var::U)) {
             *y = u + (*y - u) * decay;
         }
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        let tau = s.get(var::TAU);
+    fn outputs(&mut self, &tau: &f64, s: &mut Store, _t: f64) {
         let u = s.get(var::U);
         s.set(var::Y, self.y);
         s.set(var::Y_DOT, std::array::from_fn(|i| (u[i] - self.y[i]) / tau));

@@ -33,7 +33,9 @@ pub use vars::vr;
 
 /// Parameters derived at initialization (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
+    /// Findings of the parameter checks, logged at initialization (`warning: ` or a note).
+    notes: Vec<String>,
     body: RigidBody,
     g: f64,
     h_max: f64,
@@ -65,7 +67,6 @@ pub struct Multirotor {
     x: RigidBodyState,
     /// Rotor speeds [rad/s] (rotor mode).
     w: [f64; MAX_ROTORS],
-    cfg: Option<Config>,
 }
 
 fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
@@ -150,6 +151,7 @@ impl Config {
         });
         Ok((
             Config {
+                notes: Vec::new(),
                 body,
                 g: s.real[G as usize],
                 h_max,
@@ -242,6 +244,8 @@ impl Multirotor {
 }
 
 impl Model for Multirotor {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "multirotor",
@@ -260,21 +264,24 @@ impl Model for Multirotor {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        let (mut cfg, notes) = Config::from_store(s).map_err(err)?;
+        cfg.notes = notes;
+        Ok(cfg)
+    }
+
     fn new(store: &Store) -> Self {
-        let cfg = Config::from_store(store).ok().map(|(c, _)| c);
         Multirotor {
             x: Self::state_from_store(store),
             w: [0.0; MAX_ROTORS],
-            cfg,
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let (cfg, notes) = Config::from_store(s).map_err(err)?;
-        for n in notes {
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        for n in &cfg.notes {
             match n.strip_prefix("warning: ") {
                 Some(w) => ctx.warn(w),
-                None => ctx.info(&n),
+                None => ctx.info(n),
             }
         }
         let r0 = mat3(s.mat3(vr::R0));
@@ -289,21 +296,16 @@ impl Model for Multirotor {
                 self.w[i] = motor.clamp_command(s.real[vr::W_CMD as usize + i]);
             }
         }
-        self.cfg = Some(cfg);
-        let t = 0.0;
-        self.outputs(s, t);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(1e-3, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let Multirotor { x, w, cfg } = self;
-        let cfg = cfg
-            .as_ref()
-            .ok_or_else(|| err("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let Multirotor { x, w } = self;
         let n = cfg.rotors.as_ref().map_or(0, |(f, _)| f.count());
         // Rotor speeds at the three distinct stage offsets 0, dt/2, dt (exact motor lag).
         let mut stages = [[0.0; MAX_ROTORS]; 3];
@@ -346,9 +348,8 @@ impl Model for Multirotor {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let x = &self.x;
         let act = Self::actuation(cfg, s, &self.w);
         let (wr, ratio) = Self::wrench(cfg, s, x, &act);

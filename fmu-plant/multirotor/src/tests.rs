@@ -184,8 +184,10 @@ fn state_save_load_round_trip_is_bit_exact() {
     let mut sa = sim.store.clone();
     let mut sb = sim.store.clone();
     let mut log = Logger::new(None, false);
+    let cfg = &sim.cfg;
     for _ in 0..100 {
         a.step(
+            cfg,
             &mut sa,
             0.0,
             1e-3,
@@ -197,6 +199,7 @@ fn state_save_load_round_trip_is_bit_exact() {
         .unwrap();
         other
             .step(
+                cfg,
                 &mut sb,
                 0.0,
                 1e-3,
@@ -207,8 +210,8 @@ fn state_save_load_round_trip_is_bit_exact() {
             )
             .unwrap();
     }
-    a.outputs(&mut sa, 0.0);
-    other.outputs(&mut sb, 0.0);
+    a.outputs(cfg, &mut sa, 0.0);
+    other.outputs(cfg, &mut sb, 0.0);
     assert_eq!(
         sa.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
         sb.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>()

@@ -33,6 +33,8 @@ pub struct Linear {
 }
 
 impl Model for Linear {
+    type Config = ();
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "linear",
@@ -59,24 +61,28 @@ impl Model for Linear {
         ]
     }
 
+    fn configure(_store: &Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     fn new(store: &Store) -> Self {
         Linear {
             x: store.real[vr::X0 as usize],
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+    fn initialize(&mut self, _: &(), s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.x = s.real[vr::X0 as usize];
-        self.outputs(s, 0.0);
+        self.outputs(&(), s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+    fn step(&mut self, _: &(), s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.x += s.real[vr::U as usize] * dt;
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, _: &(), s: &mut Store, _t: f64) {
         s.real[vr::Y as usize] = s.real[vr::K as usize] * s.real[vr::U as usize] + s.real[vr::C as usize];
         s.real[vr::X as usize] = self.x;
     }
@@ -106,6 +112,7 @@ mod tests {
         let mut m = Linear::new(&s);
         let mut log = Logger::new(None, false);
         m.initialize(
+            &(),
             &mut s,
             &mut Ctx {
                 logger: &mut log,
@@ -116,6 +123,7 @@ mod tests {
         s.real[vr::U as usize] = 3.0;
         for _ in 0..4 {
             m.step(
+                &(),
                 &mut s,
                 0.0,
                 0.25,
@@ -126,7 +134,7 @@ mod tests {
             )
             .unwrap();
         }
-        m.outputs(&mut s, 1.0);
+        m.outputs(&(), &mut s, 1.0);
         assert_eq!(s.real[vr::Y as usize], 6.5);
         assert_eq!(s.real[vr::X as usize], 4.0);
     }

@@ -50,7 +50,16 @@ pub fn rk4(mu: f64, x: [f64; 2], h: f64) -> [f64; 2] {
     ]
 }
 
+/// The checked parameters.
+#[derive(Debug, Clone)]
+pub struct Config {
+    mu: f64,
+    h_max: f64,
+}
+
 impl Model for VanDerPol {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "vanderpol",
@@ -77,36 +86,37 @@ impl Model for VanDerPol {
         ]
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        let h_max = s.positive(vr::H_MAX, "h_max").map_err(ModelError::Error)?;
+        let mu = s.real[vr::MU as usize];
+        if !mu.is_finite() {
+            return Err(ModelError::Error(format!("parameter mu = {mu} must be finite")));
+        }
+        Ok(Config { mu, h_max })
+    }
+
     fn new(store: &Store) -> Self {
         VanDerPol {
             x: [store.real[vr::X1_0 as usize], store.real[vr::X2_0 as usize]],
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let h = s.real[vr::H_MAX as usize];
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::Error(format!("parameter h_max = {h} s must be positive")));
-        }
-        let mu = s.real[vr::MU as usize];
-        if !mu.is_finite() {
-            return Err(ModelError::Error(format!("parameter mu = {mu} must be finite")));
-        }
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.x = [s.real[vr::X1_0 as usize], s.real[vr::X2_0 as usize]];
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, s: &Store) -> f64 {
-        s.real[vr::H_MAX as usize]
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.x = rk4(s.real[vr::MU as usize], self.x, dt);
+    fn step(&mut self, cfg: &Config, _s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        self.x = rk4(cfg.mu, self.x, dt);
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, _cfg: &Config, s: &mut Store, _t: f64) {
         s.real[vr::X1 as usize] = self.x[0];
         s.real[vr::X2 as usize] = self.x[1];
     }
