@@ -44,7 +44,8 @@
 //! - options: `unit "m/s"`, `min x`, `max x`, `feeds &["p", "v[3]"]` (inputs the output
 //!   depends on directly: a name stands for the input of that name or every element of that
 //!   array, in the order given; `{i}`, `{j}` as in descriptions, so `feeds &["u[{i}]"]` makes
-//!   element i depend on `u[i]` only), `labels &["w", "x", "y", "z"]`;
+//!   element i depend on `u[i]` only), `labels &["w", "x", "y", "z"]`, `units &["m/s", "m/s",
+//!   "rad/s"]` (one unit per element, `""` for none);
 //! - `use [P = 100, V = 103] block.inputs();` places the variables of a shared block (any
 //!   `IntoIterator<Item = Variable>`) at that point of the table and declares its value
 //!   references.
@@ -212,6 +213,7 @@ pub struct Decl {
     max: Option<f64>,
     feeds: Vec<&'static str>,
     labels: Option<&'static [&'static str]>,
+    units: Option<&'static [&'static str]>,
 }
 
 impl Decl {
@@ -238,6 +240,7 @@ impl Decl {
             max: None,
             feeds: Vec::new(),
             labels: None,
+            units: None,
         }
     }
 
@@ -314,6 +317,12 @@ impl Decl {
     /// Labels of the elements, for `{label}` in the description.
     pub fn labels(mut self, labels: &'static [&'static str]) -> Self {
         self.labels = Some(labels);
+        self
+    }
+    /// One SI unit per element, row-major (`""` for none): for arrays whose elements differ
+    /// in unit (a 6-DOF velocity, a mass matrix).
+    pub fn units(mut self, units: &'static [&'static str]) -> Self {
+        self.units = Some(units);
         self
     }
 
@@ -393,7 +402,13 @@ impl Decl {
                 Causality::Input => Variable::input(vr, &name, &d, start),
                 _ => Variable::output_of(vr, &name, &d, start),
             };
-            v.unit = self.unit;
+            v.unit = match self.units {
+                Some(u) => {
+                    let u = *u.get(k).ok_or_else(|| format!("'{name}': no unit {}", k + 1))?;
+                    (!u.is_empty()).then_some(u)
+                }
+                None => self.unit,
+            };
             v.min = self.min;
             v.max = self.max;
             v.depends_on = self
@@ -565,6 +580,7 @@ mod tests {
             W = 20: input Real "w" = 0.5, "Weight", unit "kg";
             Q = 30: output Real "q"[4], "Quaternion {label}", labels &["w", "x", "y", "z"], feeds &["w", "R"];
             ON = 0: parameter Boolean "on"[2] = [true, false], "Switch {i}";
+            NU = 40: output Real "nu"[3], "Velocity {i}", units &["m/s", "", "rad/s"], feeds &["w", "R[{i},1]"];
         }
     }
 
@@ -593,6 +609,14 @@ mod tests {
         assert_eq!(s.real[18], 0.0);
         assert_eq!(s.get(decl::var::ON), [true, false]);
         assert_eq!(decl::var::Q.vr(), decl::vr::Q);
+        // per-element units and feedthrough
+        let t = decl::table();
+        let nu: Vec<_> = t.iter().filter(|v| v.name.starts_with("nu[")).collect();
+        assert_eq!(
+            nu.iter().map(|v| v.unit).collect::<Vec<_>>(),
+            [Some("m/s"), None, Some("rad/s")]
+        );
+        assert_eq!(nu[2].depends_on, ["w", "R[3,1]"]);
     }
 
     #[test]
