@@ -26,6 +26,7 @@ mod vars;
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use nalgebra::{Matrix3, Vector3};
 use plant_physics::ground_effect::{self, MultirotorGroundParams};
+use plant_physics::linalg::{mat3, v3};
 use plant_physics::rotors::MAX_ROTORS;
 use plant_physics::{Motor, RigidBody, RigidBodyState, RotorFrame, Wrench, so3};
 
@@ -67,16 +68,6 @@ pub struct Multirotor {
     x: RigidBodyState,
     /// Rotor speeds [rad/s] (rotor mode).
     w: [f64; MAX_ROTORS],
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
 }
 
 fn err(msg: String) -> ModelError {

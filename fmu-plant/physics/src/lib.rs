@@ -27,6 +27,7 @@
 //!
 //! ## Modules
 //!
+//! * [`linalg`]: `mat3`, `v3`, `rows`: the store's row-major arrays to nalgebra and back.
 //! * [`so3`]: `hat`/`vee`, `exp`/`log`, `dexp`/`dexp_inv`, quaternion and Euler conversions,
 //!   orthonormality checks and re-orthonormalisation.
 //! * [`rigid_body`]: state, mass properties, wrench, dynamics and the RKMK4 integrator.
@@ -44,6 +45,7 @@
 
 pub mod elliptic;
 pub mod ground_effect;
+pub mod linalg;
 pub mod quat;
 pub mod rigid_body;
 pub mod rotors;
