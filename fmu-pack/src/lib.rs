@@ -195,6 +195,92 @@ pub fn check_snapshots(entries: &[Entry], dir: &Path, write: bool) -> Result<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
+
+    mod probe_vars {
+        fmu_export::variables! {
+            K = 0: parameter Real "k" = 1.0, "Gain";
+            U = 1: input Real "u" = 0.0, "Input";
+            Y = 2: output Real "y", "k u", feeds &["u"];
+        }
+    }
+
+    #[derive(Debug, Clone)]
+    struct Probe;
+
+    impl Model for Probe {
+        type Config = ();
+        fn info() -> ModelInfo {
+            ModelInfo {
+                identifier: "probe",
+                name: "probe",
+                description: "test",
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size: 0.1,
+                documentation: "",
+            }
+        }
+        fn variables() -> Vec<Variable> {
+            probe_vars::table()
+        }
+        fn configure(_: &Store, _: &mut Ctx<'_>) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn new(_: &Store) -> Self {
+            Probe
+        }
+        fn initialize(&mut self, _: &(), _: &mut Store, _: &mut Ctx<'_>) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn step(&mut self, _: &(), _: &mut Store, _: f64, _: f64, _: &mut Ctx<'_>) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn outputs(&mut self, _: &(), _: &mut Store, _: f64) {}
+    }
+
+    fn probe() -> Entry {
+        Entry {
+            identifier: "probe".into(),
+            xml: fmu_export::describe::describe::<Probe>().unwrap().xml,
+            documentation: fmu_export::describe::documentation_html::<Probe>().unwrap(),
+        }
+    }
+
+    /// What fmu-pack checks before it packs a binary's description: its identifier, the GUID
+    /// on the documentation page, every variable documented.
+    #[test]
+    fn a_packed_description_names_its_identifier_and_documents_every_variable() {
+        let e = probe();
+        check_entry(&e).unwrap();
+        let mut other = e.clone();
+        other.identifier = "other".into();
+        assert!(check_entry(&other).unwrap_err().contains("another modelIdentifier"));
+        let mut undocumented = e.clone();
+        undocumented.documentation = undocumented.documentation.replace("<code>y</code>", "y");
+        assert!(
+            check_entry(&undocumented)
+                .unwrap_err()
+                .contains("variable y is not documented")
+        );
+        let mut no_guid = e;
+        let guid = fmu_export::model_description::ModelDescription::from_xml(&no_guid.xml)
+            .unwrap()
+            .guid;
+        no_guid.documentation = no_guid.documentation.replace(&guid, "");
+        assert!(check_entry(&no_guid).unwrap_err().contains("GUID"));
+    }
+
+    /// The packer reads a description from a built library's ternDescribe; a directory without
+    /// one is an error naming it.
+    #[test]
+    fn a_directory_without_fmu_binaries_is_an_error() {
+        let dir = std::env::temp_dir().join(format!("fmu-pack-empty-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let e = discover(&dir).unwrap_err();
+        assert!(e.contains("no FMU binary"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn zip_is_deterministic_and_readable() {
