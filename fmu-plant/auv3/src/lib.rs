@@ -28,8 +28,9 @@ pub use vars::{STATE_OUTPUTS, diagonal_parameters, state_inputs, vr};
 
 type X = [f64; SHIP3_STATES];
 
+/// The plant's data derived from the parameters: the ship model and the longest RK4 step.
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     ship: Ship3,
     h_max: f64,
 }
@@ -38,7 +39,6 @@ struct Config {
 #[derive(Debug, Clone)]
 pub struct Auv3 {
     x: X,
-    cfg: Option<Config>,
 }
 
 fn err(msg: String) -> ModelError {
@@ -98,6 +98,8 @@ fn derivative(cfg: &Config, s: &Store, x: &X) -> X {
 }
 
 impl Model for Auv3 {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "auv3",
@@ -117,29 +119,27 @@ impl Model for Auv3 {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(err)
+    }
+
     fn new(store: &Store) -> Self {
         Auv3 {
             x: state_from_store(store),
-            cfg: Config::from_store(store).ok(),
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Config::from_store(s).map_err(err)?);
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.x = state_from_store(s);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(0.01, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| err("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let store: &Store = s;
         let y = rk4::step(&self.x, t, dt, |_, x| derivative(cfg, store, x));
         if y.iter().any(|v| !v.is_finite()) {
@@ -151,9 +151,8 @@ impl Model for Auv3 {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let x = self.x;
         let d = derivative(cfg, s, &x);
         let nu_r = Vector3::new(x[3], x[4], x[5]);
