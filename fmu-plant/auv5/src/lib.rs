@@ -34,8 +34,10 @@ pub use vars::vr;
 
 type X = [f64; AUV5_STATES];
 
+/// The plant's data derived from the parameters: the checked model, the constant surge speed
+/// (when `constant_surge`) and the longest RK4 step.
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     model: Auv5,
     u_c: Option<f64>,
     h_max: f64,
@@ -45,7 +47,6 @@ struct Config {
 #[derive(Debug, Clone)]
 pub struct Auv5Plant {
     x: X,
-    cfg: Option<Config>,
 }
 
 fn err(msg: String) -> ModelError {
@@ -127,6 +128,8 @@ impl Auv5Plant {
 }
 
 impl Model for Auv5Plant {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "auv5",
@@ -145,15 +148,17 @@ impl Model for Auv5Plant {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(err)
+    }
+
     fn new(store: &Store) -> Self {
         Auv5Plant {
             x: Self::state_from_store(store),
-            cfg: Config::from_store(store).ok(),
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(err)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let x = Self::state_from_store(s);
         if x[3].cos().abs() < 1e-6 {
             return Err(err(format!(
@@ -162,20 +167,15 @@ impl Model for Auv5Plant {
             )));
         }
         self.x = x;
-        self.cfg = Some(cfg);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(0.01, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| err("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let tau = Config::tau(s);
         let v_c = s.vec3(vr::V_C);
         let y = rk4::step(&self.x, t, dt, |_, x| cfg.derivative(x, &tau, &v_c));
@@ -190,9 +190,8 @@ impl Model for Auv5Plant {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let x = &self.x;
         let tau = Config::tau(s);
         let v_c = s.vec3(V_C);

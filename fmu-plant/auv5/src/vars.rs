@@ -3,7 +3,7 @@
 //! `nu[i]`, `tau[i]`), so a controller written for one connects to the other by name; the roll
 //! entries are absent (inputs) or 0 (outputs).
 
-use fmu_export::{AXES, Variable, vector};
+use fmu_export::{Variable, vector};
 use marine::reduced::Auv5;
 
 /// The current inputs that the body-frame velocity components over ground `R^T v_c` (and their
@@ -24,8 +24,9 @@ const DOF: [(&str, &str, &str); 6] = [
     ("r", "yaw rate", "rad/s"),
 ];
 
-// `nu`, `v_world` and `nu_dot` stay hand-built: their elements differ in unit or feedthrough,
-// which a `variables!` array line holds for all of its elements.
+// `nu` and `nu_dot` stay hand-built: besides their units (which `units` could give), their
+// elements read different inputs in a pattern that `{i}` in `feeds` does not express (the
+// sway entries skip `v_c[3]`, the roll entries read nothing, `nu_dot[4]` has no `tau[4]`).
 
 /// `nu[i]`: per-element units, and feedthrough from the current for the translations only.
 fn nu() -> Vec<Variable> {
@@ -41,15 +42,6 @@ fn nu() -> Vec<Variable> {
         )
         .unit(DOF[i].2)
         .feedthrough(if i < 3 { CURRENT[i] } else { &[] })
-    })
-}
-
-/// `v_world[i]` depends on `v_c[i]` alone.
-fn v_world() -> Vec<Variable> {
-    vector(vr::V_WORLD, "v_world", 3, |vr, n, i| {
-        Variable::output(vr, n, &format!("Velocity over ground, NED, {}", AXES[i]))
-            .unit("m/s")
-            .feedthrough(&[format!("v_c[{}]", i + 1)])
     })
 }
 
@@ -119,7 +111,7 @@ fmu_export::variables! {
     EULER = 207: output Real "euler"[3], "Euler angle ZYX: {label}",
         labels &["roll phi (always 0)", "pitch theta", "yaw psi, wrapped to [-pi, pi]"], unit "rad";
     use [NU = 210] nu();
-    use [V_WORLD = 216] v_world();
+    V_WORLD = 216: output Real "v_world"[3], "Velocity over ground, NED, {axis}", unit "m/s", feeds &["v_c[{i}]"];
     U = 219: output Real "U", "Speed over ground |[u, v, w]| of the output nu", unit "m/s", feeds &["v_c"];
     use [NU_DOT = 220] nu_dot();
 }
