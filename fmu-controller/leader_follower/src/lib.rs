@@ -21,9 +21,9 @@ use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, St
 
 pub use vars::vr;
 
-/// Parameters parsed at initialization.
+/// Parameters parsed at initialization (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     d: f64,
     theta: f64,
     delta: f64,
@@ -106,8 +106,8 @@ struct Eval {
 /// The leader-follower controller.
 #[derive(Debug, Clone)]
 pub struct LeaderFollower {
-    cfg: Option<Config>,
-    /// `W_hat_1`, `W_hat_2`.
+    /// `W_hat_1`, `W_hat_2` (sized by `initialize` from the NN of the configuration; by `load`
+    /// from the saved state).
     w: [Vec<f64>; 2],
     /// Dirty-derivative filter states of `alpha_u`, `alpha_r`.
     zeta: [f64; 2],
@@ -139,6 +139,8 @@ impl LeaderFollower {
 }
 
 impl Model for LeaderFollower {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "leader_follower",
@@ -158,35 +160,30 @@ impl Model for LeaderFollower {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        let cfg = Config::from_store(store).ok();
-        let n = cfg.as_ref().map_or(0, |c| c.rbf.len());
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    fn new(_store: &Store) -> Self {
         LeaderFollower {
-            cfg,
-            w: [vec![0.0; n], vec![0.0; n]],
+            w: [Vec::new(), Vec::new()],
             zeta: [0.0; 2],
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let n = cfg.rbf.len();
         self.w = [vec![0.0; n], vec![0.0; n]];
         self.zeta = [0.0; 2];
-        let ev = self.eval(&cfg, s);
+        let ev = self.eval(cfg, s);
         // Start the filters at the current virtual controls: alpha' estimates start at 0.
         self.zeta = [ev.kin.alpha_u, ev.kin.alpha_r];
-        self.cfg = Some(cfg);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .clone()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
-        let ev = self.eval(&cfg, s);
+    fn step(&mut self, cfg: &Config, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let ev = self.eval(cfg, s);
         for i in 0..2 {
             let (g, sg) = (cfg.gamma[i], cfg.sigma[i]);
             for (w, sj) in self.w[i].iter_mut().zip(&ev.s) {
@@ -204,10 +201,9 @@ impl Model for LeaderFollower {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.clone() else { return };
-        let ev = self.eval(&cfg, s);
+        let ev = self.eval(cfg, s);
         let norm = self.w.iter().flatten().map(|x| x * x).sum::<f64>().sqrt();
         for (v, x) in [
             (TAU_X, ev.tau[0]),
@@ -226,14 +222,12 @@ impl Model for LeaderFollower {
         }
     }
 
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn parameters_changed(&mut self, cfg: &Config, _s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         if cfg.rbf.len() != self.w[0].len() {
             return Err(ModelError::Error(
                 "the NN size cannot change after initialization".into(),
             ));
         }
-        self.cfg = Some(cfg);
         Ok(())
     }
 
@@ -243,10 +237,20 @@ impl Model for LeaderFollower {
         w.f64s(&self.w[1]);
     }
 
+    /// The weights come back with the length they were saved with: that of the NN the
+    /// restored parameters configure.
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
         r.f64s_into(&mut self.zeta)?;
-        r.f64s_into(&mut self.w[0])?;
-        r.f64s_into(&mut self.w[1])
+        let w = [r.f64s()?, r.f64s()?];
+        if w[0].len() != w[1].len() {
+            return Err(StateError(format!(
+                "serialized state: W_hat_1 has {} weights, W_hat_2 {}",
+                w[0].len(),
+                w[1].len()
+            )));
+        }
+        self.w = w;
+        Ok(())
     }
 }
 
