@@ -8,8 +8,9 @@
 //! are transformed into the line frame (the seed's x axis). See [`law`] for the equations.
 //!
 //! The gain conditions `k_theta < d33 / (3 m11 u_c)` and `k_psi < d22 / (3 m11 u_c)` of the seed
-//! are checked at initialization (`fmi2Error` naming the parameter and the bound). Stateless; every
-//! output is direct feedthrough. its `fmu.rs` (the cdylib example target) exports it.
+//! are checked at initialization (`fmi2Error` naming the parameter and the bound). Stateless but
+//! for the proof's rate `c_z` of the initial inputs; every output is direct feedthrough. its
+//! `fmu.rs` (the cdylib example target) exports it.
 #![forbid(unsafe_code)]
 
 mod doc;
@@ -20,12 +21,12 @@ use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, St
 
 pub use vars::{U_C_DEFAULT, vr};
 
-/// Parameters (rebuilt from the store) and the proof's constants from the initial inputs.
+/// The law's parameters, checked, and the weight `lambda_z` of the proof's `V_z` (rebuilt from
+/// the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     params: law::Params,
     lambda_z: f64,
-    c_z: f64,
 }
 
 impl Config {
@@ -57,18 +58,25 @@ impl Config {
         let d33 = params.d[1];
         let (lo, hi) = law::lambda_interval(m11, m33, d33, params.u_c, params.k_theta);
         let lambda_z = 0.5 * (lo + hi);
-        let z = s.real[vr::P as usize + 2] - params.origin[2];
+        Ok(Config { params, lambda_z })
+    }
+
+    /// The proof's rate `c` of `V_z' <= -c V_z` for the inputs in `s` (the initial ones).
+    fn decay_rate(&self, s: &Store) -> f64 {
+        let p = &self.params;
+        let (m33, d33) = (p.m[2], p.d[1]);
+        let z = s.real[vr::P as usize + 2] - p.origin[2];
         let w = s.real[vr::W as usize];
-        let r = (z * z + w * w / lambda_z).sqrt();
-        let c_z = law::decay_rate(m33, d33, params.u_c, params.k_theta, lambda_z, r);
-        Ok(Config { params, lambda_z, c_z })
+        let r = (z * z + w * w / self.lambda_z).sqrt();
+        law::decay_rate(m33, d33, p.u_c, p.k_theta, self.lambda_z, r)
     }
 }
 
-/// The line-tracking controller (stateless).
+/// The line-tracking controller (stateless but for the proof's rate `c_z`, fixed by the initial
+/// inputs).
 #[derive(Debug, Clone)]
 pub struct LineTracking {
-    cfg: Option<Config>,
+    c_z: f64,
 }
 
 impl LineTracking {
@@ -87,7 +95,7 @@ impl LineTracking {
         }
     }
 
-    fn compute(cfg: &Config, s: &mut Store) {
+    fn compute(cfg: &Config, c_z: f64, s: &mut Store) {
         use vr::*;
         let o = law::control(&cfg.params, &Self::state(s));
         let z = o.z_e;
@@ -108,7 +116,7 @@ impl LineTracking {
             (R_D, o.r_d),
             (V_Z, 0.5 * cfg.lambda_z * z * z + 0.5 * w * w),
             (LAMBDA_Z, cfg.lambda_z),
-            (C_Z, cfg.c_z),
+            (C_Z, c_z),
         ] {
             s.real[vr as usize] = v;
         }
@@ -116,6 +124,8 @@ impl LineTracking {
 }
 
 impl Model for LineTracking {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "line_tracking",
@@ -134,48 +144,35 @@ impl Model for LineTracking {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        LineTracking {
-            cfg: Config::from_store(store).ok(),
-        }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
-        Self::compute(&cfg, s);
-        self.cfg = Some(cfg);
+    fn new(_store: &Store) -> Self {
+        LineTracking { c_z: 0.0 }
+    }
+
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        self.c_z = cfg.decay_rate(s);
+        Self::compute(cfg, self.c_z, s);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.cfg.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(&mut self, _cfg: &Config, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, s);
-        }
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        Self::compute(cfg, self.c_z, s);
     }
 
     fn save(&self, w: &mut StateWriter) {
-        // lambda_z and c_z come from the initial inputs: keep them with the state
-        if let Some(c) = &self.cfg {
-            w.f64s(&[c.lambda_z, c.c_z]);
-        } else {
-            w.f64s(&[0.0, 0.0]);
-        }
+        // c_z comes from the initial inputs: keep it with the state
+        w.f64(self.c_z);
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), StateError> {
-        let mut v = [0.0; 2];
-        r.f64s_into(&mut v)?;
-        if let Some(c) = &mut self.cfg {
-            c.lambda_z = v[0];
-            c.c_z = v[1];
-        }
+        self.c_z = r.f64()?;
         Ok(())
     }
 }
