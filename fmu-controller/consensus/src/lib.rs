@@ -32,7 +32,7 @@ pub use vars::{K, vr};
 
 /// Parameters parsed at initialization (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     path: Path,
     plant: law::Plant,
     gains: law::Gains,
@@ -163,7 +163,6 @@ struct Eval {
 /// The consensus formation controller.
 #[derive(Debug, Clone)]
 pub struct Consensus {
-    cfg: Option<Config>,
     x: State,
 }
 
@@ -202,6 +201,8 @@ impl Consensus {
 }
 
 impl Model for Consensus {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "consensus",
@@ -221,9 +222,12 @@ impl Model for Consensus {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
     fn new(store: &Store) -> Self {
         Consensus {
-            cfg: Config::from_store(store).ok(),
             x: State {
                 varpi: store.real[vr::VARPI0 as usize],
                 rate: 0.0,
@@ -236,10 +240,9 @@ impl Model for Consensus {
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let varpi = s.real[vr::VARPI0 as usize];
-        let (rate, cs) = Self::consensus(&cfg, s, varpi, 0.0, 0.0);
+        let (rate, cs) = Self::consensus(cfg, s, varpi, 0.0, 0.0);
         let mut x = State {
             varpi,
             rate,
@@ -249,18 +252,13 @@ impl Model for Consensus {
             w3_hat: 0.0,
             zeta: 0.0,
         };
-        x.zeta = Self::eval(&cfg, &x, s).trk.r_d;
+        x.zeta = Self::eval(cfg, &x, s).trk.r_d;
         self.x = x;
-        self.cfg = Some(cfg);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let x = self.x;
         let ev = Self::eval(cfg, &x, s);
         let (b_dot, w3_dot) = law::adaptation(&cfg.plant, &cfg.gains, s.real[vr::PSI as usize], &ev.trk.mu, ev.z2);
@@ -287,9 +285,10 @@ impl Model for Consensus {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    /// The tunable weights and gains are read from the configuration, which the layer rebuilds
+    /// after a change, so the default `parameters_changed` (nothing else to update) is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let x = self.x;
         let ev = Self::eval(cfg, &x, s);
         let mut w = |v: u32, val: f64| s.real[v as usize] = val;
@@ -309,11 +308,6 @@ impl Model for Consensus {
         w(R_D, ev.trk.r_d);
         w(CONSENSUS_S, x.s);
         w(V_R, x.v_r);
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
     }
 
     fn save(&self, w: &mut StateWriter) {
