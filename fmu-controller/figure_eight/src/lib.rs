@@ -13,7 +13,7 @@
 mod doc;
 pub mod eight;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
 use nalgebra::Vector3;
 
 pub use eight::Eight;
@@ -40,11 +40,9 @@ fmu_export::variables! {
     T_END = 117: output Real "t_end", "Time at which the figure ends at rest at the centre", unit "s";
 }
 
-/// The figure-eight reference (stateless).
+/// The figure-eight reference (stateless: its configuration is the [`Eight`]).
 #[derive(Debug, Clone)]
-pub struct FigureEight {
-    eight: Option<Eight>,
-}
+pub struct FigureEight;
 
 fn from_store(s: &Store) -> Result<Eight, String> {
     use vr::*;
@@ -78,6 +76,8 @@ fn write(e: &Eight, s: &mut Store, t: f64) {
 }
 
 impl Model for FigureEight {
+    type Config = Eight;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "figure_eight",
@@ -95,14 +95,15 @@ impl Model for FigureEight {
         table()
     }
 
-    fn new(store: &Store) -> Self {
-        FigureEight {
-            eight: from_store(store).ok(),
-        }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Eight, ModelError> {
+        from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let e = from_store(s).map_err(ModelError::Error)?;
+    fn new(_store: &Store) -> Self {
+        FigureEight
+    }
+
+    fn initialize(&mut self, e: &Eight, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         ctx.info(&format!(
             "figure-eight from t = {} s to {} s; at full rate: speed {:.3} m/s at the crossing, cross acceleration {:.3} m/s2",
             e.t_start,
@@ -110,28 +111,16 @@ impl Model for FigureEight {
             e.w * (e.a * e.a + 4.0 * e.b * e.b).sqrt(),
             4.0 * e.b * e.w * e.w
         ));
-        write(&e, s, 0.0);
-        self.eight = Some(e);
+        write(e, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.eight.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(&mut self, _: &Eight, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        if let Some(e) = &self.eight {
-            write(e, s, t);
-        }
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
+    fn outputs(&mut self, e: &Eight, s: &mut Store, t: f64) {
+        write(e, s, t);
     }
 }
 
