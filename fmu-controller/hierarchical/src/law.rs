@@ -25,7 +25,6 @@ use plant_physics::{rpy, so3};
 use crate::differentiator::{self, Filter};
 use crate::gains::Level;
 use crate::outer::{self, wrap_pi};
-use crate::vars::Deps;
 
 /// Measured state (the plant's outputs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -157,7 +156,7 @@ pub trait InnerLaw: Clone + std::fmt::Debug + 'static {
     /// Static facts of the FMU.
     fn info() -> ModelInfo;
     /// Its parameters (value references 40 to 99) and extra outputs (243 to 299).
-    fn variables(deps: &Deps) -> Vec<Variable>;
+    fn variables() -> Vec<Variable>;
     /// Its gains from the store, or why they are refused.
     fn gains(s: &Store) -> Result<Self::Gains, String>;
     /// `(min, max)` magnitudes of the closed-loop attitude poles per axis (roll, pitch, yaw),

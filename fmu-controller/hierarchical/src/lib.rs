@@ -110,7 +110,7 @@ impl InnerLaw for FeedbackLinearization {
         }
     }
 
-    fn variables(_deps: &Deps) -> Vec<Variable> {
+    fn variables() -> Vec<Variable> {
         law_vars::table()
     }
 

@@ -6,29 +6,21 @@
 use std::marker::PhantomData;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use plant_physics::RotorFrame;
+use plant_physics::linalg::{mat3, v3};
 use plant_physics::rotors::MAX_ROTORS;
 
 use crate::differentiator::{Filter, Zoh};
 use crate::gains::{self, Level};
 use crate::law::{self, Common, Estimate, Held, InnerLaw, Memory, Output, Reference, State};
 use crate::outer;
-use crate::vars::{self, Deps, vr};
+use crate::vars::{self, vr};
 
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
-}
-
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// The configuration of an [`RpyController`]: its parameters checked (outer loop, inertia,
+/// differentiator, the inner law's gains, the rotor frame), rebuilt from the store, never serialized.
 #[derive(Debug, Clone)]
-struct Config<L: InnerLaw> {
+pub struct Config<L: InnerLaw> {
     common: Common,
     gains: L::Gains,
     frame: RotorFrame,
@@ -82,7 +74,6 @@ fn same_time(a: f64, b: f64) -> bool {
 /// `fmi2DoStep` when the outputs were not evaluated at `t`.
 #[derive(Debug, Clone)]
 pub struct RpyController<L: InnerLaw> {
-    cfg: Option<Config<L>>,
     mem: Memory,
     zoh: Option<Zoh>,
     /// The held values of the last output evaluation, with its FMU time.
@@ -194,17 +185,22 @@ impl<L: InnerLaw> RpyController<L> {
 }
 
 impl<L: InnerLaw> Model for RpyController<L> {
+    type Config = Config<L>;
+
     fn info() -> ModelInfo {
         L::info()
     }
 
     fn variables() -> Vec<Variable> {
-        vars::table(L::variables(&Deps::new()))
+        vars::table(L::variables())
     }
 
-    fn new(store: &Store) -> Self {
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config<L>, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    fn new(_store: &Store) -> Self {
         RpyController {
-            cfg: Config::from_store(store).ok(),
             mem: Memory::default(),
             zoh: None,
             sample: None,
@@ -212,8 +208,7 @@ impl<L: InnerLaw> Model for RpyController<L> {
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::<L>::from_store(s).map_err(ModelError::Error)?;
+    fn initialize(&mut self, cfg: &Config<L>, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.mem = law::at_rest::<L>(
             &cfg.common,
             &cfg.gains,
@@ -221,8 +216,8 @@ impl<L: InnerLaw> Model for RpyController<L> {
             &Self::reference(s),
             &Self::estimate(s),
         );
-        let out = Self::write(&cfg, &self.mem, s);
-        for (level, msg) in Self::findings(&cfg, &out) {
+        let out = Self::write(cfg, &self.mem, s);
+        for (level, msg) in Self::findings(cfg, &out) {
             match level {
                 Level::Warning => ctx.warn(&msg),
                 Level::Info => ctx.info(&msg),
@@ -230,15 +225,10 @@ impl<L: InnerLaw> Model for RpyController<L> {
         }
         self.zoh = None;
         self.sample = None;
-        self.cfg = Some(cfg);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config<L>, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let zoh = match self.zoh {
             Some(z) if z.dt == dt => z,
             _ => {
@@ -255,17 +245,11 @@ impl<L: InnerLaw> Model for RpyController<L> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        if let Some(cfg) = &self.cfg {
-            let out = Self::write(cfg, &self.mem, s);
-            self.sample = Some((t, Held::of(&out)));
-        }
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        // Tunable gains: re-validate; the state (differentiators, integral) is kept.
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
+    /// The tunable gains are re-validated by [`Model::configure`] and the state (differentiators,
+    /// integral) is kept, so the default `parameters_changed` (nothing to rebuild) is right.
+    fn outputs(&mut self, cfg: &Config<L>, s: &mut Store, t: f64) {
+        let out = Self::write(cfg, &self.mem, s);
+        self.sample = Some((t, Held::of(&out)));
     }
 
     fn save(&self, w: &mut StateWriter) {

@@ -6,14 +6,11 @@ use super::*;
 use crate::law::{Common, Estimate, Memory, Reference, State, control};
 use fmu_export::local::{ClosedLoop, Local};
 use fmu_export::{Logger, Model};
+use plant_physics::linalg::rows;
 use plant_physics::{rpy, so3};
 use reference::trajectory::{self, Flat};
 
 type H = FeedbackLinearization;
-
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
 
 fn reference_of(f: &Flat) -> Reference {
     Reference {
@@ -91,7 +88,7 @@ fn hover_gives_exactly_m_g_and_zero_torque() {
     }
     // through the model, with the default parameters and inputs
     let mut m = Local::<Hierarchical>::new(|_| {}).unwrap();
-    m.model.outputs(&mut m.store, 0.0);
+    m.model.outputs(&m.cfg, &mut m.store, 0.0);
     assert_eq!(m.get("f"), 4.34 * 9.81);
     assert_eq!(m.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
@@ -260,7 +257,7 @@ fn generic_point() -> Local<Hierarchical> {
     for _ in 0..20 {
         c.step(1e-3).unwrap();
     }
-    c.model.outputs(&mut c.store, 0.02);
+    c.model.outputs(&c.cfg, &mut c.store, 0.02);
     c
 }
 
@@ -376,7 +373,7 @@ fn the_model_differentiates_the_desired_tilt() {
         // the vehicle sits on the reference position (no feedback part): mu_d = a_d
         m.store.set_vec3(vr::P, d.p[0].into());
         m.store.set_vec3(vr::V, d.p[1].into());
-        m.model.outputs(&mut m.store, t);
+        m.model.outputs(&m.cfg, &mut m.store, t);
         if t > 1.0 {
             let jet = tilt_jet(&eval, &c, t);
             // lag of the filter on a 1 rad/s signal: 2 zeta / wn = 23 ms of phase

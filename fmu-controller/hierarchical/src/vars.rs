@@ -247,11 +247,32 @@ const ALL: &[&str] = &[
     "f_ext_hat",
     "tau_ext_hat",
 ];
+/// [`Deps::torque`]: every input but the other components of `tau_ext_hat`.
+const TORQUE: &[&str] = &[
+    "p",
+    "v",
+    "R[1,2]",
+    "R[1,3]",
+    "R[2,2]",
+    "R[2,3]",
+    "R[3,1]",
+    "R[3,2]",
+    "R[3,3]",
+    "omega",
+    "p_d",
+    "v_d",
+    "a_d",
+    "psi_d",
+    "psi_d_dot",
+    "psi_d_ddot",
+    "f_ext_hat",
+    "tau_ext_hat[{i}]",
+];
 
 mod shared {
     use super::{
         ALL, AXES, BODY, DEFAULT_KD, DEFAULT_KP, DEFAULT_OMEGA_F, DEFAULT_ZETA_F, Deps, EULER, FlatVrs, LawBodyVrs,
-        MAX_ROTORS, ROTORS, StateVrs, THRUST, YawVrs, outputs_each,
+        MAX_ROTORS, ROTORS, StateVrs, THRUST, TORQUE, YawVrs, outputs_each,
     };
 
     fmu_export::variables! {
@@ -284,17 +305,17 @@ mod shared {
 
         // outputs, with their exact direct feedthrough
         F = 200: output Real "f", "Total thrust command u_T along -b3 (>= 0)", unit "N", feeds THRUST;
-        use [TAU = 201] outputs_each(TAU, "tau", "Control torque command, body frame, {label}", &BODY, "N.m",
-            |d, i| d.torque(i));
+        TAU = 201: output Real "tau"[3], "Control torque command, body frame, {label}", labels &BODY, unit "N.m",
+            feeds TORQUE;
         W_CMD = 204: output Real "w_cmd"[MAX_ROTORS],
             "Speed command of rotor {i} from the inverse allocation sqrt(max(T_i, 0)/k_f), T = A^+ [f; tau]; 0 beyond \
              the frame's rotors",
             unit "rad/s", feeds ALL;
-        use [E_P = 212] outputs_each(E_P, "e_p", "Position error p - p_d, NED, {label}", &AXES, "m",
-            |d, i| vec![d.p[i].clone(), d.p_d[i].clone()]);
+        E_P = 212: output Real "e_p"[3], "Position error p - p_d, NED, {label}", labels &AXES, unit "m",
+            feeds &["p[{i}]", "p_d[{i}]"];
         E_P_NORM = 215: output Real "e_p_norm", "Position error norm |p - p_d|", unit "m", feeds &["p", "p_d"];
-        use [E_V = 216] outputs_each(E_V, "e_v", "Velocity error v - v_d, NED, {label}", &AXES, "m/s",
-            |d, i| vec![d.v[i].clone(), d.v_d[i].clone()]);
+        E_V = 216: output Real "e_v"[3], "Velocity error v - v_d, NED, {label}", labels &AXES, unit "m/s",
+            feeds &["v[{i}]", "v_d[{i}]"];
         use [ETA = 219] outputs_each(ETA, "eta", "Measured ZYX Euler angle, {label}", &EULER, "rad",
             |_, i| Deps::r_euler(i));
         use [ETA_D = 222] outputs_each(ETA_D, "eta_d",
@@ -311,8 +332,8 @@ mod shared {
         use [E_ETA_DOT = 234] outputs_each(E_ETA_DOT, "e_eta_dot",
             "Attitude rate error eta' - eta_d', eta' = Q(eta)^-1 omega, {label}", &EULER, "rad/s",
             |d, i| d.e_eta_dot(i));
-        use [MU = 237] outputs_each(MU, "mu_d", "Virtual acceleration mu_d = a_d - kp e_p - kd e_p' - ki xi, NED, {label}",
-            &AXES, "m/s2", |d, i| vec![d.p[i].clone(), d.v[i].clone(), d.p_d[i].clone(), d.v_d[i].clone(), d.a_d[i].clone()]);
+        MU = 237: output Real "mu_d"[3], "Virtual acceleration mu_d = a_d - kp e_p - kd e_p' - ki xi, NED, {label}",
+            labels &AXES, unit "m/s2", feeds &["p[{i}]", "v[{i}]", "p_d[{i}]", "v_d[{i}]", "a_d[{i}]"];
         XI = 240: output Real "xi"[3], "Integral of the position error (state), NED, {axis}", unit "m.s";
     }
 }

@@ -31,7 +31,7 @@ mod doc;
 use fmu_export::{ModelInfo, Store, Variable};
 use hierarchical::gains::{self, Level};
 use hierarchical::law::{Attitude, Common, InnerLaw};
-use hierarchical::vars::{Deps, LEE_J};
+use hierarchical::vars::LEE_J;
 use nalgebra::{Matrix3, Vector3};
 
 pub use hierarchical::vr;
@@ -130,7 +130,7 @@ impl InnerLaw for PassivityLaw {
         }
     }
 
-    fn variables(_deps: &Deps) -> Vec<Variable> {
+    fn variables() -> Vec<Variable> {
         law_vars::table()
     }
 
