@@ -118,8 +118,10 @@ pub fn hurwitz(c: &[f64]) -> bool {
 pub struct Cascade {
     /// The seed's `K_1..K_r` \[1/s\].
     pub k: Vec<f64>,
-    zoh: Option<(f64, SMatrix<f64, MAX_ORDER, MAX_ORDER>, SVector<f64, MAX_ORDER>)>,
 }
+
+/// `(Phi, Gamma)` of a [`Cascade`] for one step length, padded to [`MAX_ORDER`].
+pub type Zoh = (SMatrix<f64, MAX_ORDER, MAX_ORDER>, SVector<f64, MAX_ORDER>);
 
 /// The state of three channels: `gamma_1..gamma_r` of each (zero beyond r).
 pub type Gammas = [SVector<f64, MAX_ORDER>; 3];
@@ -127,7 +129,7 @@ pub type Gammas = [SVector<f64, MAX_ORDER>; 3];
 impl Cascade {
     /// The cascade of the gains `k` (1 to [`MAX_ORDER`] positive values, checked by the caller).
     pub fn new(k: Vec<f64>) -> Self {
-        Cascade { k, zoh: None }
+        Cascade { k }
     }
 
     /// The order r.
@@ -150,13 +152,9 @@ impl Cascade {
         (a, b)
     }
 
-    /// `(Phi, Gamma)` for steps of `h`, padded to [`MAX_ORDER`] (cached per step length).
-    pub fn zoh(&mut self, h: f64) -> (SMatrix<f64, MAX_ORDER, MAX_ORDER>, SVector<f64, MAX_ORDER>) {
-        if let Some((hh, phi, gamma)) = self.zoh
-            && hh == h
-        {
-            return (phi, gamma);
-        }
+    /// `(Phi, Gamma)` for steps of `h`, padded to [`MAX_ORDER`] (a matrix exponential: the
+    /// model caches it per step length).
+    pub fn zoh(&self, h: f64) -> Zoh {
         let r = self.order();
         let (a, b) = self.continuous();
         let mut aug = DMatrix::zeros(r + 1, r + 1);
@@ -175,7 +173,6 @@ impl Cascade {
             }
             gamma[i] = e[(i, r)];
         }
-        self.zoh = Some((h, phi, gamma));
         (phi, gamma)
     }
 

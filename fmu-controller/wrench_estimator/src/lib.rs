@@ -56,20 +56,11 @@ mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use nalgebra::{Matrix3, SVector, Vector3};
+use plant_physics::linalg::{mat3, v3};
 use plant_physics::{rpy, so3};
 
-use filter::{Cascade, Gammas, MAX_ORDER, Poles};
+use filter::{Cascade, Gammas, MAX_ORDER, Poles, Zoh};
 pub use vars::{DEFAULT_BANDWIDTH_FORCE, DEFAULT_BANDWIDTH_TORQUE, vr};
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
-}
 
 /// Which momentum (Integer parameter `formulation`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -170,9 +161,10 @@ fn same_time(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * (1.0 + b.abs())
 }
 
-/// Parameters derived at initialization.
+/// The configuration of the [`WrenchEstimator`]: its parameters checked, the model and the
+/// force and torque cascades (rebuilt from the store, never serialized).
 #[derive(Debug, Clone, PartialEq)]
-struct Config {
+pub struct Config {
     params: Params,
     force: Cascade,
     torque: Cascade,
@@ -254,9 +246,11 @@ impl Config {
 /// The momentum-based wrench estimator.
 #[derive(Debug, Clone)]
 pub struct WrenchEstimator {
-    cfg: Option<Config>,
     /// Cascade states: force channels, torque channels.
     gamma: [Gammas; 2],
+    /// The force and torque cascades' `(Phi, Gamma)` for the step length of the last update
+    /// (a cache of their matrix exponentials).
+    zoh: Option<(f64, [Zoh; 2])>,
     pending: Option<Pending>,
     /// The latest sample the outputs were computed from, with its FMU time.
     latest: Option<(f64, Sample)>,
@@ -283,13 +277,26 @@ impl WrenchEstimator {
     }
 
     /// The cascade states after the step `p`, given the sample `x` at its end.
-    fn advanced(cfg: &mut Config, gamma: &[Gammas; 2], p: &Pending, x: &Sample) -> [Gammas; 2] {
+    fn advanced(
+        cfg: &Config,
+        zoh: &mut Option<(f64, [Zoh; 2])>,
+        gamma: &[Gammas; 2],
+        p: &Pending,
+        x: &Sample,
+    ) -> [Gammas; 2] {
         let k = &cfg.params;
         let (q0, q1) = (k.momentum(&p.x), k.momentum(x));
         let (b0, b1) = (k.rate(&p.x, &p.u), k.rate(x, &p.u));
+        let z = match zoh {
+            Some((h, z)) if *h == p.h => *z,
+            _ => {
+                let z = [cfg.force.zoh(p.h), cfg.torque.zoh(p.h)];
+                *zoh = Some((p.h, z));
+                z
+            }
+        };
         let mut out = *gamma;
-        for (ch, cascade) in [&mut cfg.force, &mut cfg.torque].into_iter().enumerate() {
-            let (phi, gam) = cascade.zoh(p.h);
+        for (ch, (phi, gam)) in z.into_iter().enumerate() {
             let e_bar = (q1[ch] - q0[ch]) / p.h - (b0[ch] + b1[ch]) * 0.5;
             for i in 0..3 {
                 out[ch][i] = phi * gamma[ch][i] + gam * e_bar[i];
@@ -315,6 +322,8 @@ impl WrenchEstimator {
 }
 
 impl Model for WrenchEstimator {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "wrench_estimator",
@@ -334,18 +343,22 @@ impl Model for WrenchEstimator {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    fn new(_store: &Store) -> Self {
         WrenchEstimator {
-            cfg: Config::from_store(store).ok(),
             gamma: [[SVector::zeros(); 3]; 2],
+            zoh: None,
             pending: None,
             latest: None,
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.gamma = [[SVector::zeros(); 3]; 2];
+        self.zoh = None;
         self.pending = None;
         self.latest = None;
         let x = Self::sample(s);
@@ -371,16 +384,11 @@ impl Model for WrenchEstimator {
             gains(&cfg.force),
             gains(&cfg.torque)
         ));
-        Self::write(&cfg, &self.gamma, &x, s);
-        self.cfg = Some(cfg);
+        Self::write(cfg, &self.gamma, &x, s);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_mut()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         // The sample at t: the one the outputs at t were last computed from (after the
         // master's exchange at t it is the plant state at t under any algorithm), else the
         // inputs present now. The applied wrench held over the step: the inputs present now.
@@ -389,7 +397,7 @@ impl Model for WrenchEstimator {
             _ => Self::sample(s),
         };
         if let Some(p) = &self.pending {
-            self.gamma = Self::advanced(cfg, &self.gamma, p, &x);
+            self.gamma = Self::advanced(cfg, &mut self.zoh, &self.gamma, p, &x);
         }
         if self.gamma.iter().flatten().any(|g| g.iter().any(|v| !v.is_finite())) {
             return Err(ModelError::Discard("estimator state is not finite".into()));
@@ -403,12 +411,11 @@ impl Model for WrenchEstimator {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        let Some(cfg) = self.cfg.as_mut() else { return };
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, t: f64) {
         let x = Self::sample(s);
         self.latest = Some((t, x));
         let gamma = match &self.pending {
-            Some(p) if same_time(t, p.t + p.h) => Self::advanced(cfg, &self.gamma, p, &x),
+            Some(p) if same_time(t, p.t + p.h) => Self::advanced(cfg, &mut self.zoh, &self.gamma, p, &x),
             _ => self.gamma,
         };
         Self::write(cfg, &gamma, &x, s);

@@ -8,6 +8,7 @@ use fmu_export::Table;
 use fmu_export::local::{ClosedLoop, Links, Local};
 use fmu_export::{Logger, Model};
 use multirotor::Multirotor;
+use plant_physics::linalg::rows;
 
 const M: f64 = 4.34;
 const G: f64 = 9.81;
@@ -219,7 +220,7 @@ fn higher_orders_follow_the_step_response_of_g() {
             M * G,
             [0.0; 3],
         );
-        let cfg = Config::from_store(&l.est.store).unwrap();
+        let cfg = l.est.cfg.clone();
         let c = filter::coefficients_from_gains(&cfg.force.k);
         let reference = reference_step(&c, n as f64 * h, h);
         let mut worst: f64 = 0.0;
@@ -502,11 +503,7 @@ fn bad_parameters_are_refused_with_their_name() {
     }
     // near gimbal lock the RPY formulation warns
     let r = plant_physics::so3::rotation_from_euler_zyx(0.0, 1.5, 0.0);
-    let c = Local::<WrenchEstimator>::new(|s| {
-        let rows: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]));
-        s.set_mat3(vr::R, rows);
-    })
-    .unwrap();
+    let c = Local::<WrenchEstimator>::new(|s| s.set_mat3(vr::R, rows(&r))).unwrap();
     assert_eq!(c.logger.worst, fmu_export::Status::Warning, "{:?}", c.logger.recent);
 }
 
@@ -520,8 +517,7 @@ fn declared_feedthrough_is_exact() {
             s.set_vec3(multirotor::vr::THETA, [0.02, -0.03, 0.01]);
             s.set_vec3(multirotor::vr::OMEGA0, [0.3, -0.2, 0.5]);
             let r = plant_physics::so3::rotation_from_euler_zyx(0.2, -0.3, 0.7);
-            let rows: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]));
-            s.set_mat3(multirotor::vr::R0, rows);
+            s.set_mat3(multirotor::vr::R0, rows(&r));
         },
         |_| {},
         40.0,

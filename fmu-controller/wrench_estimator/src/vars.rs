@@ -3,7 +3,7 @@
 //! controller's outputs to both the plant and the estimator); output names equal the inputs of
 //! the `hierarchical` and `passivity` controllers.
 
-use fmu_export::{AXES, BODY, Variable, vector};
+use fmu_export::{BODY, Variable, vector};
 
 use crate::filter::MAX_ORDER;
 
@@ -41,7 +41,6 @@ fn outputs_each(
 // v[i] and R[i,3]. In the RPY formulation the roll components read omega only (column 1 of Q is
 // e1 and Q' e1 = 0), the others also the third row of R (roll and pitch); the coordinate-free
 // formulation's body torque reads omega only (a subset of the declaration).
-const FORCE_FEEDS: [&[&str]; 3] = [&["v[1]", "R[1,3]"], &["v[2]", "R[2,3]"], &["v[3]", "R[3,3]"]];
 const ANG: &[&str] = &["R[3,1]", "R[3,2]", "R[3,3]", "omega[1]", "omega[2]", "omega[3]"];
 const ANG_FEEDS: [&[&str]; 3] = [&["omega[1]", "omega[2]", "omega[3]"], ANG, ANG];
 
@@ -85,8 +84,8 @@ fmu_export::variables! {
         unit "N";
     TAU = 116: input Real "tau"[3] = 0.0, "Applied control torque, body frame, {body}", unit "N.m";
 
-    use [F_EXT_HAT = 200] outputs_each(F_EXT_HAT, "f_ext_hat", "N",
-        |i| format!("Estimated external force, world frame, {}", AXES[i]), FORCE_FEEDS);
+    F_EXT_HAT = 200: output Real "f_ext_hat"[3], "Estimated external force, world frame, {axis}", unit "N",
+        feeds &["v[{i}]", "R[{i},3]"];
     use [TAU_EXT_HAT = 203] outputs_each(TAU_EXT_HAT, "tau_ext_hat", "N.m",
         |i| format!("Estimated external torque, body frame, {}", BODY[i]), ANG_FEEDS);
     use [TAU_E_HAT = 206] outputs_each(TAU_E_HAT, "tau_e_hat", "N.m",
