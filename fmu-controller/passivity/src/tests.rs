@@ -9,14 +9,11 @@ use fmu_export::{ModelError, Table};
 use hierarchical::law::{Estimate, Memory, Reference, State, at_rest, control};
 use hierarchical::{FeedbackLinearization, FlGains, differentiator};
 use multirotor::Multirotor;
+use plant_physics::linalg::rows;
 use plant_physics::{rpy, so3};
 use wrench_estimator::WrenchEstimator;
 
 type P = PassivityLaw;
-
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
 
 fn helix(t: f64) -> Reference {
     let f = reference::trajectory::seed001_helix(t, 0.3);
@@ -65,7 +62,7 @@ fn hover_and_straight_line_give_m_g_and_zero_torque() {
         );
     }
     let mut m = Local::<Passivity>::new(|_| {}).unwrap();
-    m.model.outputs(&mut m.store, 0.0);
+    m.model.outputs(&m.cfg, &mut m.store, 0.0);
     assert_eq!(m.get("f"), 4.34 * 9.81);
     assert_eq!(m.store.vec3(vr::TAU), [0.0; 3]);
     assert_eq!(m.logger.worst, fmu_export::Status::Ok, "{:?}", m.logger.recent);
@@ -210,7 +207,7 @@ fn declared_feedthrough_is_exact() {
     for _ in 0..20 {
         c.step(1e-3).unwrap();
     }
-    c.model.outputs(&mut c.store, 0.02);
+    c.model.outputs(&c.cfg, &mut c.store, 0.02);
     c.check_feedthrough(&["w_cmd"]);
 }
 
