@@ -32,15 +32,17 @@ mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use nalgebra::{Matrix3, Vector3};
+use plant_physics::linalg::{mat3, rows, v3};
 use plant_physics::{RigidBody, RigidBodyState, Wrench, so3};
 
 use aero::FlatPlate;
 use limits::{Limited, ThrustLimits};
 pub use vars::{DEFAULT_J1, DEFAULT_J2, DEFAULT_M, DEFAULT_R, vr};
 
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// The configuration of the [`Tailsitter`]: its parameters checked, the rigid body, the thrust
+/// limits and the optional flat plate (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     body: RigidBody,
     g: f64,
     j1: f64,
@@ -54,17 +56,6 @@ struct Config {
 #[derive(Debug, Clone)]
 pub struct Tailsitter {
     x: RigidBodyState,
-    cfg: Option<Config>,
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
 }
 
 fn err(msg: String) -> ModelError {
@@ -196,6 +187,8 @@ impl Tailsitter {
 }
 
 impl Model for Tailsitter {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "tailsitter",
@@ -215,15 +208,17 @@ impl Model for Tailsitter {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(err)
+    }
+
     fn new(store: &Store) -> Self {
         Tailsitter {
             x: Self::state_from_store(store),
-            cfg: Config::from_store(store).ok(),
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(err)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let r0 = mat3(s.mat3(vr::R0));
         so3::check_rotation(&r0, 1e-9)
             .map_err(|e| err(format!("parameter R0 is not a rotation matrix within 1e-9: {e}")))?;
@@ -241,20 +236,15 @@ impl Model for Tailsitter {
         self.x = Self::state_from_store(s);
         // exactly orthonormal start (R0 is accepted within 1e-9)
         self.x.r = so3::reorthonormalize(&self.x.r);
-        self.cfg = Some(cfg);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(1e-3, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| err("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let f = cfg.limited(s).f;
         let store: &Store = s;
         let next = cfg.body.step(&self.x, dt, |_, stage| cfg.wrench(store, stage, &f));
@@ -274,14 +264,13 @@ impl Model for Tailsitter {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let x = &self.x;
         s.set_vec3(P, x.p.into());
         s.set_vec3(V, x.v.into());
         let r = x.r;
-        s.set_mat3(R, std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])));
+        s.set_mat3(R, rows(&r));
         let q = so3::quat_from_rotation(&r);
         s.real[Q as usize..Q as usize + 4].copy_from_slice(&q);
         s.set_vec3(EULER, so3::euler_zyx_from_rotation(&r).into());

@@ -154,7 +154,7 @@ fn huygens_point_acceleration_is_independent_of_lateral_thrust() {
         let f = [sym(&mut seed, 6.0), sym(&mut seed, 6.0), -10.0 - 5.0 * rng(&mut seed)];
         let mk = |dt: f64| {
             let mut sim = Sim::new(|s| {
-                s.set_mat3(vr::R0, std::array::from_fn(|i| std::array::from_fn(|j| r0[(i, j)])));
+                s.set_mat3(vr::R0, rows(&r0));
                 s.set_vec3(vr::OMEGA0, w0);
                 s.set_vec3(vr::F, f);
                 s.real[vr::F_MAX as usize] = 1e3;
@@ -242,7 +242,7 @@ fn flat_plate_force_in_cruise() {
     let r0 = so3::rotation_from_euler_zyx(0.0, theta, 0.0);
     let sim = Sim::new(|s| {
         s.boolean[vr::AERO as usize] = true;
-        s.set_mat3(vr::R0, std::array::from_fn(|i| std::array::from_fn(|j| r0[(i, j)])));
+        s.set_mat3(vr::R0, rows(&r0));
         s.set_vec3(vr::V0, [15.0, 0.0, 0.0]);
         s.set_vec3(vr::WIND, [-3.0, 0.0, 0.0]);
     })
