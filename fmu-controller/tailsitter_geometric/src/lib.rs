@@ -24,28 +24,20 @@ pub mod s2;
 pub mod sat;
 mod vars;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
-use nalgebra::{Matrix3, Vector3};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
+use nalgebra::Vector3;
+use plant_physics::linalg::{mat3, v3};
 
 use sat::{Saturation, SmoothClip};
 pub use vars::{defaults, vr};
 
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// The configuration of the [`TailsitterGeometric`] controller: the law's parameters checked
+/// and the offset of the reference point (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     params: law::Params,
     /// Offset added to p_d to get y_d \[m\].
     offset: Vector3<f64>,
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
 }
 
 impl Config {
@@ -108,11 +100,10 @@ impl Config {
     }
 }
 
-/// The tail-sitter geometric controller (stateless).
+/// The tail-sitter geometric controller (stateless: everything it derives from its parameters
+/// is its [`Config`]).
 #[derive(Debug, Clone)]
-pub struct TailsitterGeometric {
-    cfg: Option<Config>,
-}
+pub struct TailsitterGeometric;
 
 impl TailsitterGeometric {
     /// The measured state from the inputs.
@@ -160,10 +151,41 @@ impl TailsitterGeometric {
         s.boolean[ANTIPODAL as usize] = out.antipodal;
         out
     }
+}
 
-    fn configure(s: &mut Store, ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
-        let out = Self::compute(&cfg, s);
+impl Model for TailsitterGeometric {
+    type Config = Config;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            identifier: "tailsitter_geometric",
+            name: "Tern geometric tracking controller for thrust-vectored axis-symmetric bodies (tail-sitter)",
+            description: "Seed 000 (geometric tracking control of axis-symmetric thrust-vectored rigid bodies on SE(3)) in \
+                          NED: input decoupling through the Huygens centre of oscillation, reduced attitude on S^2 with \
+                          transport map and robust term, nested smooth saturations with a bounded positive thrust, \
+                          axial-spin damping; thrust vector and axial torque commands.",
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: 1e-3,
+            documentation: doc::HTML,
+        }
+    }
+
+    fn variables() -> Vec<Variable> {
+        vars::table()
+    }
+
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    fn new(_store: &Store) -> Self {
+        TailsitterGeometric
+    }
+
+    /// Computes the outputs and checks the theorem's conditions at the initial state.
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let out = Self::compute(cfg, s);
         let p = &cfg.params;
         let cond = gains::Conditions {
             m: p.m,
@@ -200,63 +222,17 @@ impl TailsitterGeometric {
         if out.degenerate {
             ctx.warn("initial commanded thrust vector f^ vanishes: q_d is undefined (the current axis is kept)");
         }
-        Ok(cfg)
-    }
-}
-
-impl Model for TailsitterGeometric {
-    fn info() -> ModelInfo {
-        ModelInfo {
-            identifier: "tailsitter_geometric",
-            name: "Tern geometric tracking controller for thrust-vectored axis-symmetric bodies (tail-sitter)",
-            description: "Seed 000 (geometric tracking control of axis-symmetric thrust-vectored rigid bodies on SE(3)) in \
-                          NED: input decoupling through the Huygens centre of oscillation, reduced attitude on S^2 with \
-                          transport map and robust term, nested smooth saturations with a bounded positive thrust, \
-                          axial-spin damping; thrust vector and axial torque commands.",
-            start_time: 0.0,
-            stop_time: 10.0,
-            step_size: 1e-3,
-            documentation: doc::HTML,
-        }
-    }
-
-    fn variables() -> Vec<Variable> {
-        vars::table()
-    }
-
-    fn new(store: &Store) -> Self {
-        TailsitterGeometric {
-            cfg: Config::from_store(store).ok(),
-        }
-    }
-
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Self::configure(s, ctx)?);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.cfg.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(&mut self, _: &Config, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, s);
-        }
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
+    /// The tunable gains are read from the configuration, which the layer rebuilds after a
+    /// change, so the default `parameters_changed` (nothing to rebuild) is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        Self::compute(cfg, s);
     }
 }
 

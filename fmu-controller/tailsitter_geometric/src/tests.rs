@@ -4,9 +4,12 @@
 
 use super::*;
 use law::{Params, Reference, State, actuation, attitude, control};
+use nalgebra::Matrix3;
+use plant_physics::linalg::rows;
 use plant_physics::{RigidBody, RigidBodyState, Wrench, elliptic, so3};
 
 use fmu_export::local::{ClosedLoop, Local};
+use fmu_export::{StateReader, StateWriter};
 
 type Ctrl = Local<TailsitterGeometric>;
 
@@ -63,10 +66,6 @@ fn rotation_with_axis(q: &Vector3<f64>) -> Matrix3<f64> {
     let b2 = b3.cross(&Vector3::x()).normalize();
     let b1 = b2.cross(&b3);
     Matrix3::from_columns(&[b1, b2, b3])
-}
-
-fn rows(r: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]))
 }
 
 /// 8th-order central difference weights for the first derivative (offsets 1..=4).
