@@ -29,6 +29,7 @@ use marine::nalgebra::{Matrix3, Vector3};
 use marine::remus::{Fins, Propeller};
 use marine::thrusters::{self, Configuration, MAX_THRUSTERS};
 use marine::{Matrix6, Vector6, Vehicle6, rk4};
+use plant_physics::linalg::v3;
 use plant_physics::{quat, so3};
 
 pub use vars::{THRUSTER_ARM, vr};
@@ -50,7 +51,9 @@ pub enum Actuation {
 
 /// Parameters derived at initialization (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
+    /// Findings of the parameter checks, logged at initialization (`warning: ` or a note).
+    notes: Vec<String>,
     vehicle: Vehicle6,
     actuation: Actuation,
     current: Current,
@@ -94,7 +97,6 @@ struct Eval {
 pub struct Auv6 {
     x: X,
     current: CurrentState,
-    cfg: Option<Config>,
 }
 
 fn err(msg: String) -> ModelError {
@@ -103,10 +105,6 @@ fn err(msg: String) -> ModelError {
 
 fn v6(s: &Store, vr: u32) -> Vector6 {
     Vector6::from_column_slice(&s.real[vr as usize..vr as usize + 6])
-}
-
-fn v3(s: &Store, vr: u32) -> Vector3<f64> {
-    Vector3::from(s.vec3(vr))
 }
 
 impl Config {
@@ -121,7 +119,7 @@ impl Config {
             quadratic: v6(s, D_QUAD),
             decay: v6(s, D_DECAY),
         };
-        let vehicle = Vehicle6::new(r(M), v3(s, R_G), v3(s, R_B), i_g, m_a, r(W), r(B), damping)
+        let vehicle = Vehicle6::new(r(M), v3(s.vec3(R_G)), v3(s.vec3(R_B)), i_g, m_a, r(W), r(B), damping)
             .map_err(|e| format!("vehicle parameters: {e}"))?
             .with_munk_moment(s.boolean[MUNK_MOMENT as usize]);
         let h_max = r(H_MAX);
@@ -213,6 +211,7 @@ impl Config {
             .map_err(|e| format!("fins (T_delta, delta_max, delta_rate_max): {e}"))?;
         Ok((
             Config {
+                notes: Vec::new(),
                 vehicle,
                 actuation,
                 current,
@@ -246,7 +245,7 @@ impl Config {
             n_cmd: s.real[N_CMD as usize],
             delta_r_cmd: s.real[DELTA_R_CMD as usize],
             delta_s_cmd: s.real[DELTA_S_CMD as usize],
-            v_c: v3(s, V_C_IN),
+            v_c: v3(s.vec3(V_C_IN)),
         }
     }
 
@@ -298,23 +297,23 @@ impl Config {
 }
 
 impl Auv6 {
-    fn state_from_store(s: &Store, cfg: Option<&Config>) -> X {
+    fn state_from_store(s: &Store, cfg: &Config) -> X {
         use vr::*;
         let mut x = [0.0; STATES];
         x[0..3].copy_from_slice(&s.vec3(P0));
         let e = s.vec3(EULER0);
         x[3..7].copy_from_slice(&quat::from_euler_zyx(e[0], e[1], e[2]));
         x[7..13].copy_from_slice(&s.real[NU0 as usize..NU0 as usize + 6]);
-        if let Some(c) = cfg
-            && c.actuation == Actuation::Torpedo
-        {
-            x[13] = c.shaft.clamp_command(s.real[N0 as usize]);
+        if cfg.actuation == Actuation::Torpedo {
+            x[13] = cfg.shaft.clamp_command(s.real[N0 as usize]);
         }
         x
     }
 }
 
 impl Model for Auv6 {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "auv6",
@@ -334,40 +333,42 @@ impl Model for Auv6 {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        let (mut cfg, notes) = Config::from_store(s).map_err(err)?;
+        cfg.notes = notes;
+        Ok(cfg)
+    }
+
+    /// The state of the start values; [`Model::initialize`] (or a loaded state) sets it.
     fn new(store: &Store) -> Self {
-        let cfg = Config::from_store(store).ok().map(|(c, _)| c);
-        let x = Self::state_from_store(store, cfg.as_ref());
         let current = CurrentState {
             speed: store.real[vr::V_C as usize],
             rng: SplitMix64(0),
         };
-        Auv6 { x, current, cfg }
+        Auv6 {
+            x: [0.0; STATES],
+            current,
+        }
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let (cfg, notes) = Config::from_store(s).map_err(err)?;
-        for n in notes {
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        for n in &cfg.notes {
             match n.strip_prefix("warning: ") {
                 Some(w) => ctx.warn(w),
-                None => ctx.info(&n),
+                None => ctx.info(n),
             }
         }
-        self.x = Self::state_from_store(s, Some(&cfg));
+        self.x = Self::state_from_store(s, cfg);
         self.current = cfg.current.start(cfg.seed);
-        self.cfg = Some(cfg);
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(0.005, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| err("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let inp = cfg.inputs(s);
         let cs = self.current;
         let mut y = rk4::step(&self.x, t, dt, |tt, x| cfg.derivative(&inp, tt, &cs, x));
@@ -388,9 +389,8 @@ impl Model for Auv6 {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, t: f64) {
         use vr::*;
-        let Some(cfg) = self.cfg.as_ref() else { return };
         let inp = cfg.inputs(s);
         let x = &self.x;
         let e = cfg.eval(&inp, t, &self.current, x);
