@@ -1,25 +1,26 @@
 //! The variables of the `auv6` FMU, one declaration each ([`fmu_export::variables!`]). Value
 //! references are pinned: they are the interface that scenarios, controllers and users rely on.
 //!
-//! The arrays whose elements have different units (the 6-DOF vectors, `M_A`, `L`) or different
-//! feedthrough (`v_current`, `tau_c`) are built by hand and enter with `use`: the macro has one
-//! unit and one feedthrough list per declaration.
+//! The damping coefficients `d_lin`, `d_quad` are built by hand and enter with `use`: their
+//! descriptions name each DOF by symbol and by name, two texts per element where a declaration
+//! has one `{label}`.
 
 use fmu_export::{Variable, vector};
 use marine::remus::{self, Fins, Propeller};
-use marine::thrusters;
+use marine::thrusters::{self, MAX_THRUSTERS};
 use nalgebra::{SMatrix, SVector};
 
-/// Symbol, name and unit of each DOF of nu and tau.
-const DOF: [(&str, &str, &str, &str); 6] = [
-    ("u", "surge", "m/s", "N"),
-    ("v", "sway", "m/s", "N"),
-    ("w", "heave", "m/s", "N"),
-    ("p", "roll rate", "rad/s", "N.m"),
-    ("q", "pitch rate", "rad/s", "N.m"),
-    ("r", "yaw rate", "rad/s", "N.m"),
+/// Symbol and name of each DOF of nu and tau.
+const DOF: [(&str, &str); 6] = [
+    ("u", "surge"),
+    ("v", "sway"),
+    ("w", "heave"),
+    ("p", "roll rate"),
+    ("q", "pitch rate"),
+    ("r", "yaw rate"),
 ];
-const FORCE: [&str; 6] = [
+/// The generalized forces, for `{label}`.
+const FORCE: &[&str] = &[
     "X (surge force)",
     "Y (sway force)",
     "Z (heave force)",
@@ -29,6 +30,64 @@ const FORCE: [&str; 6] = [
 ];
 /// The DOF names, for `{label}`.
 const DOF_NAME: &[&str] = &["surge", "sway", "heave", "roll rate", "pitch rate", "yaw rate"];
+/// Symbol (name) of each DOF, for `{label}`.
+const DOF_SYMBOL: &[&str] = &[
+    "u (surge)",
+    "v (sway)",
+    "w (heave)",
+    "p (roll rate)",
+    "q (pitch rate)",
+    "r (yaw rate)",
+];
+/// The water-relative velocities, for `{label}`.
+const DOF_RELATIVE: &[&str] = &[
+    "u_r = u - u_c",
+    "v_r = v - v_c",
+    "w_r = w - w_c",
+    "p_r = p - p_c",
+    "q_r = q - q_c",
+    "r_r = r - r_c",
+];
+/// The accelerations, for `{label}`.
+const DOF_RATE: &[&str] = &[
+    "du/dt (surge)",
+    "dv/dt (sway)",
+    "dw/dt (heave)",
+    "dp/dt (roll rate)",
+    "dq/dt (pitch rate)",
+    "dr/dt (yaw rate)",
+];
+/// Units of a velocity over the 6 DOF.
+const VELOCITY: &[&str] = &["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"];
+/// Units of a generalized force.
+const FORCE_UNIT: &[&str] = &["N", "N", "N", "N.m", "N.m", "N.m"];
+/// Units of an acceleration over the 6 DOF.
+const ACCELERATION: &[&str] = &["m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2"];
+/// Units of a 6x6 inertia-like matrix (`M_A`), row-major.
+#[rustfmt::skip]
+const INERTIA: &[&str] = &[
+    "kg", "kg", "kg", "kg.m", "kg.m", "kg.m",
+    "kg", "kg", "kg", "kg.m", "kg.m", "kg.m",
+    "kg", "kg", "kg", "kg.m", "kg.m", "kg.m",
+    "kg.m", "kg.m", "kg.m", "kg.m2", "kg.m2", "kg.m2",
+    "kg.m", "kg.m", "kg.m", "kg.m2", "kg.m2", "kg.m2",
+    "kg.m", "kg.m", "kg.m", "kg.m2", "kg.m2", "kg.m2",
+];
+
+/// `row[i]` for every element (i, j) of the 6 x MAX_THRUSTERS matrix `L`, row-major.
+const fn l_rows(row: [&'static str; 6]) -> [&'static str; 6 * MAX_THRUSTERS] {
+    let mut out = [""; 6 * MAX_THRUSTERS];
+    let mut k = 0;
+    while k < out.len() {
+        out[k] = row[k / MAX_THRUSTERS];
+        k += 1;
+    }
+    out
+}
+/// The force of each row of `L`, for `{label}`.
+const L_FORCE: &[&str] = &l_rows(["X", "Y", "Z", "K", "M", "N"]);
+/// Units of `L`: force per newton (none), moment per newton (m).
+const L_UNIT: &[&str] = &l_rows(["", "", "", "m", "m", "m"]);
 /// The ZYX Euler angles, for `{label}`.
 const EULER_ANGLES: &[&str] = &["roll phi", "pitch theta", "yaw psi"];
 /// The quaternion components, for `{label}`.
@@ -36,32 +95,6 @@ const QUAT: &[&str] = &["w (scalar part)", "x", "y", "z"];
 
 /// Distance of the thrusters of the default 8-thruster layout from the body axes \[m\].
 pub const THRUSTER_ARM: f64 = 0.25;
-
-/// Names `base[i,j]` (row-major, 1-based) of an `rows x cols` matrix, value references
-/// `vr + cols (i-1) + (j-1)`.
-fn matrix(vr: u32, base: &str, rows: u32, cols: u32, f: impl Fn(u32, &str, usize, usize) -> Variable) -> Vec<Variable> {
-    let mut out = Vec::new();
-    for i in 0..rows {
-        for j in 0..cols {
-            out.push(f(
-                vr + cols * i + j,
-                &format!("{base}[{},{}]", i + 1, j + 1),
-                i as usize,
-                j as usize,
-            ));
-        }
-    }
-    out
-}
-
-/// Unit of the element (i, j) of a 6x6 inertia-like matrix (0-based).
-fn inertia_unit(i: usize, j: usize) -> &'static str {
-    match (i < 3, j < 3) {
-        (true, true) => "kg",
-        (false, false) => "kg.m2",
-        _ => "kg.m",
-    }
-}
 
 /// A vector over the 6 DOF, `units[0]` on the linear, `units[1]` on the angular ones.
 fn dof(vr: u32, base: &str, units: [&'static str; 2], f: impl Fn(u32, &str, usize) -> Variable) -> Vec<Variable> {
@@ -76,10 +109,6 @@ fn elems<const N: usize>(v: &SVector<f64, N>) -> [f64; N] {
 /// The rows of a matrix, as start values.
 fn row_major<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> [[f64; C]; R] {
     std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
-
-fn names(base: &str, n: usize) -> Vec<String> {
-    (1..=n).map(|i| format!("{base}[{i}]")).collect()
 }
 
 fmu_export::variables! {
@@ -98,20 +127,11 @@ fmu_export::variables! {
         "Inertia tensor about the centre of gravity, body axes, element ({i},{j}); symmetric positive definite; \
          the model transfers it to CO (default: REMUS 100 spheroid)",
         unit "kg.m2";
-    use [M_A = 18] {
-        let m_a = remus::added_mass();
-        matrix(M_A, "M_A", 6, 6, |vr, n, i, j| {
-            let d = format!(
-                "Added-mass matrix M_A = -[X_u' ...] (seed 003), element ({},{}); symmetric (default: REMUS 100 \
-                 diagonal)",
-                i + 1,
-                j + 1
-            );
-            Variable::parameter(vr, n, &d, m_a[(i, j)]).unit(inertia_unit(i, j))
-        })
-    };
+    M_A = 18: parameter Real "M_A"[6, 6] = row_major(&remus::added_mass()),
+        "Added-mass matrix M_A = -[X_u' ...] (seed 003), element ({i},{j}); symmetric (default: REMUS 100 diagonal)",
+        units INERTIA;
     use [D_LIN = 54] dof(D_LIN, "d_lin", ["N.s/m", "N.m.s/rad"], |vr, n, i| {
-        let (s, name, ..) = DOF[i];
+        let (s, name) = DOF[i];
         let d = format!(
             "Linear damping coefficient of {name} ({s}), >= 0: acts as -d_lin exp(-d_decay U_r) {s}_r (default: \
              REMUS 100 low-speed damping)"
@@ -119,7 +139,7 @@ fmu_export::variables! {
         Variable::parameter(vr, n, &d, remus::vehicle().damping.linear[i]).min(0.0)
     });
     use [D_QUAD = 60] dof(D_QUAD, "d_quad", ["N.s2/m2", "N.m.s2/rad2"], |vr, n, i| {
-        let (s, name, ..) = DOF[i];
+        let (s, name) = DOF[i];
         let d = format!(
             "Quadratic damping coefficient of {name} ({s}), >= 0: acts as -d_quad |{s}_r| {s}_r (default: REMUS 100 \
              surge drag 1/2 rho S CD0, crossflow drag)"
@@ -136,10 +156,8 @@ fmu_export::variables! {
     P0 = 73: parameter Real "p0"[3] = 0.0, "Initial position of CO, NED, {axis}", unit "m";
     EULER0 = 76: parameter Real "euler0"[3] = 0.0,
         "Initial attitude, ZYX Euler angle R = Rz(psi) Ry(theta) Rx(phi): {label}", unit "rad", labels EULER_ANGLES;
-    use [NU0 = 79] vector(NU0, "nu0", 6, |vr, n, i| {
-        let d = format!("Initial body velocity {} ({}), FRD body frame", DOF[i].0, DOF[i].1);
-        Variable::parameter(vr, n, &d, 0.0).unit(DOF[i].2)
-    });
+    NU0 = 79: parameter Real "nu0"[6] = 0.0, "Initial body velocity {label}, FRD body frame",
+        units VELOCITY, labels DOF_SYMBOL;
     // current
     V_C = 90: parameter Real "V_c" = 0.0, "Mean ocean current speed (horizontal), >= 0", unit "m/s", min 0.0;
     BETA_C = 91: parameter Real "beta_c" = 0.0,
@@ -201,20 +219,12 @@ fmu_export::variables! {
     // thrusters
     F_THR_MAX = 120: parameter Real "f_thr_max" = 100.0,
         "Thruster mode: each thrust f_thr[j] is clamped to [-f_thr_max, f_thr_max]", unit "N", min 0.0;
-    use [L = 121] {
-        let layout = thrusters::eight_thruster_layout(THRUSTER_ARM);
-        let force = ["X", "Y", "Z", "K", "M", "N"];
-        matrix(L, "L", 6, 8, |vr, n, i, j| {
-            let d = format!(
-                "Thruster configuration matrix T = L U (seed 003): {} per newton of thruster {} (default: 8-thruster \
-                 layout, arm {THRUSTER_ARM} m)",
-                force[i],
-                j + 1
-            );
-            let v = Variable::parameter(vr, n, &d, layout[(i, j)]);
-            if i < 3 { v } else { v.unit("m") }
-        })
-    };
+    L = 121: parameter Real "L"[6, MAX_THRUSTERS] = row_major(&thrusters::eight_thruster_layout(THRUSTER_ARM)),
+        format!(
+            "Thruster configuration matrix T = L U (seed 003): {{label}} per newton of thruster {{j}} (default: \
+             8-thruster layout, arm {THRUSTER_ARM} m)"
+        ),
+        units L_UNIT, labels L_FORCE;
     ACTUATION = 0: parameter Integer "actuation" = 2,
         "Actuation: 0 generalized force (inputs tau[i]), 1 thrusters (inputs f_thr[j], tau = L f_thr), \
          2 torpedo (inputs n_cmd, delta_r_cmd, delta_s_cmd; REMUS 100 propeller and fins)",
@@ -232,14 +242,11 @@ fmu_export::variables! {
          and yaw";
 
     // inputs
-    use [TAU = 200] dof(TAU, "tau", ["N", "N.m"], |vr, n, i| {
-        let d = format!("Generalized control force {}, body frame about CO (actuation = 0)", FORCE[i]);
-        Variable::input(vr, n, &d, 0.0)
-    });
-    use [TAU_D = 206] dof(TAU_D, "tau_d", ["N", "N.m"], |vr, n, i| {
-        let d = format!("Disturbance generalized force {}, body frame about CO (every actuation mode)", FORCE[i]);
-        Variable::input(vr, n, &d, 0.0)
-    });
+    TAU = 200: input Real "tau"[6] = 0.0, "Generalized control force {label}, body frame about CO (actuation = 0)",
+        units FORCE_UNIT, labels FORCE;
+    TAU_D = 206: input Real "tau_d"[6] = 0.0,
+        "Disturbance generalized force {label}, body frame about CO (every actuation mode)",
+        units FORCE_UNIT, labels FORCE;
     F_THR = 212: input Real "f_thr"[8] = 0.0, "Thrust of thruster {i} along its direction (actuation = 1)", unit "N";
     N_CMD = 220: input Real "n_cmd" = 0.0, "Propeller shaft speed command (actuation = 2); 1525 rpm = 159.7 rad/s",
         unit "rad/s";
@@ -258,31 +265,17 @@ fmu_export::variables! {
     EULER = 307: output Real "euler"[3],
         "Euler angle ZYX, R = Rz(psi) Ry(theta) Rx(phi), from the quaternion (roll, yaw in [-pi, pi]): {label}",
         unit "rad", labels EULER_ANGLES;
-    use [NU = 310] vector(NU, "nu", 6, |vr, n, i| {
-        let d = format!("Body velocity {} ({}) relative to the earth, FRD body frame", DOF[i].0, DOF[i].1);
-        Variable::output(vr, n, &d).unit(DOF[i].2)
-    });
-    use [NU_R = 316] vector(NU_R, "nu_r", 6, |vr, n, i| {
-        let s = DOF[i].0;
-        let d = format!("Velocity relative to the water {s}_r = {s} - {s}_c, body frame");
-        Variable::output(vr, n, &d).unit(DOF[i].2).feedthrough(&names("v_c", 3))
-    });
+    NU = 310: output Real "nu"[6], "Body velocity {label} relative to the earth, FRD body frame",
+        units VELOCITY, labels DOF_SYMBOL;
+    NU_R = 316: output Real "nu_r"[6], "Velocity relative to the water {label}, body frame",
+        units VELOCITY, labels DOF_RELATIVE, feeds &["v_c"];
     V_WORLD = 322: output Real "v_world"[3], "Velocity of CO over ground, NED (R nu1), {axis}", unit "m/s";
-    use [V_CURRENT = 325] vector(V_CURRENT, "v_current", 3, |vr, n, i| {
-        let axis = fmu_export::declare::AXES[i];
-        let d = format!("Total ocean current acting (internal model + input v_c), NED, {axis}");
-        Variable::output(vr, n, &d).unit("m/s").feedthrough(&[format!("v_c[{}]", i + 1)])
-    });
-    use [NU_DOT = 328] dof(NU_DOT, "nu_dot", ["m/s2", "rad/s2"], |vr, n, i| {
-        let d = format!("Body acceleration d{}/dt ({}), body frame", DOF[i].0, DOF[i].1);
-        let deps = [names("tau", 6), names("tau_d", 6), names("f_thr", 8), names("v_c", 3)].concat();
-        Variable::output(vr, n, &d).feedthrough(&deps)
-    });
-    use [TAU_C = 334] vector(TAU_C, "tau_c", 6, |vr, n, i| {
-        let d = format!("Actuator generalized force {} acting (tau, L f_thr, or propeller + fins)", FORCE[i]);
-        let deps = [vec![format!("tau[{}]", i + 1)], names("f_thr", 8), names("v_c", 3)].concat();
-        Variable::output(vr, n, &d).unit(DOF[i].3).feedthrough(&deps)
-    });
+    V_CURRENT = 325: output Real "v_current"[3], "Total ocean current acting (internal model + input v_c), NED, {axis}",
+        unit "m/s", feeds &["v_c[{i}]"];
+    NU_DOT = 328: output Real "nu_dot"[6], "Body acceleration {label}, body frame",
+        units ACCELERATION, labels DOF_RATE, feeds &["tau", "tau_d", "f_thr", "v_c"];
+    TAU_C = 334: output Real "tau_c"[6], "Actuator generalized force {label} acting (tau, L f_thr, or propeller + fins)",
+        units FORCE_UNIT, labels FORCE, feeds &["tau[{i}]", "f_thr", "v_c"];
     U = 340: output Real "U", "Speed over ground |nu1|", unit "m/s";
     U_R = 341: output Real "U_r", "Speed through the water |nu1_r|", unit "m/s", feeds &["v_c"];
     N = 342: output Real "n", "Propeller shaft speed (torpedo mode; 0 otherwise)", unit "rad/s";
