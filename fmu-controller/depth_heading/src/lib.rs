@@ -23,9 +23,10 @@ use marine::remus::{self, Propeller};
 
 pub use vars::vr;
 
-/// Parameters (rebuilt from the store).
+/// The checked parameters: gains, set-points, schedule and the shaft-speed feed-forward
+/// (rebuilt from the store).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     gains: law::Gains,
     u_d: f64,
     initial: (f64, f64),
@@ -105,7 +106,6 @@ impl Config {
 /// The autopilot; its state is the four integrators.
 #[derive(Debug, Clone)]
 pub struct DepthHeading {
-    cfg: Option<Config>,
     integ: law::Integrators,
 }
 
@@ -156,6 +156,8 @@ impl DepthHeading {
 }
 
 impl Model for DepthHeading {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "depth_heading",
@@ -174,26 +176,21 @@ impl Model for DepthHeading {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        DepthHeading {
-            cfg: Config::from_store(store).ok(),
-            integ: [0.0; 4],
-        }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn new(_store: &Store) -> Self {
+        DepthHeading { integ: [0.0; 4] }
+    }
+
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.integ = [0.0; 4];
-        Self::compute(&cfg, &self.integ, s, 0.0);
-        self.cfg = Some(cfg);
+        Self::compute(cfg, &self.integ, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let (_, o) = Self::law(cfg, &self.integ, s, t);
         for (i, d) in self.integ.iter_mut().zip(o.di) {
             *i += d * dt;
@@ -201,10 +198,8 @@ impl Model for DepthHeading {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, &self.integ, s, t);
-        }
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, t: f64) {
+        Self::compute(cfg, &self.integ, s, t);
     }
 
     fn save(&self, w: &mut StateWriter) {
