@@ -11,7 +11,7 @@ mod model;
 pub mod params;
 
 pub use geometry::{Frame, Path, Shape};
-pub use model::{PathModel, vr};
+pub use model::{Config, PathModel, vr};
 
 #[cfg(test)]
 mod tests;

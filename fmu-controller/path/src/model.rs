@@ -64,16 +64,22 @@ mod decl {
 #[derive(Debug, Clone)]
 pub struct PathModel {
     varpi: f64,
-    cfg: Option<(Path, f64)>,
 }
 
-fn config(s: &Store) -> Result<(Path, f64), String> {
+/// The path of the parameters and the longest internal step (rebuilt from the store).
+#[derive(Debug, Clone)]
+pub struct Config {
+    path: Path,
+    h_max: f64,
+}
+
+fn config(s: &Store) -> Result<Config, String> {
     let path = vr::PATH.parse(s)?;
     let h = s.real[vr::H_MAX as usize];
     if !(h > 0.0 && h.is_finite()) {
         return Err(format!("parameter h_max = {h} s must be positive"));
     }
-    Ok((path, h))
+    Ok(Config { path, h_max: h })
 }
 
 /// varpi' = U_p / speed(varpi).
@@ -101,6 +107,8 @@ fn write_frame(s: &mut Store, f: &Frame) {
 }
 
 impl Model for PathModel {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "path",
@@ -121,15 +129,17 @@ impl Model for PathModel {
         decl::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        config(s).map_err(ModelError::Error)
+    }
+
     fn new(store: &Store) -> Self {
         PathModel {
             varpi: store.real[vr::VARPI0 as usize],
-            cfg: config(store).ok(),
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(config(s).map_err(ModelError::Error)?);
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.varpi = s.real[vr::VARPI0 as usize];
         if !self.varpi.is_finite() {
             return Err(ModelError::Error(format!(
@@ -137,21 +147,17 @@ impl Model for PathModel {
                 self.varpi
             )));
         }
-        self.outputs(s, 0.0);
+        self.outputs(cfg, s, 0.0);
         Ok(())
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(0.01, |c| c.1)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let (path, _) = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let u_p = s.real[vr::U_P as usize];
-        let [y] = marine::rk4::step(&[self.varpi], t, dt, |_, x| [rate(path, x[0], u_p)]);
+        let [y] = marine::rk4::step(&[self.varpi], t, dt, |_, x| [rate(&cfg.path, x[0], u_p)]);
         if !y.is_finite() {
             return Err(ModelError::Discard(format!(
                 "varpi is not finite after a step of {dt} s at t = {t} s"
@@ -161,9 +167,8 @@ impl Model for PathModel {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        let Some((path, _)) = self.cfg.as_ref() else { return };
-        let f = path.frame(self.varpi);
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        let f = cfg.path.frame(self.varpi);
         s.real[vr::VARPI as usize] = self.varpi;
         s.real[vr::VARPI_DOT as usize] = s.real[vr::U_P as usize] / f.speed;
         write_frame(s, &f);
