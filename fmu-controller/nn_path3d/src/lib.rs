@@ -22,13 +22,13 @@ mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
 use law::{ChannelGains, ChannelOut, Guidance, Kinematics, MAX_NODES, PathPoint, Rbf, Surge, Vehicle};
-use nalgebra::Vector3;
+use plant_physics::linalg::v3;
 
 pub use vars::{U_D_DEFAULT, nominal_g, vr};
 
 /// Parameters derived at initialization (rebuilt from the store, never serialized).
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     guidance: Guidance,
     gains: [ChannelGains; 2],
     rbf: Rbf,
@@ -164,11 +164,6 @@ struct Eval {
 #[derive(Debug, Clone)]
 pub struct NnPath3d {
     w: Weights,
-    cfg: Option<Config>,
-}
-
-fn v3(s: &Store, vr: u32) -> Vector3<f64> {
-    Vector3::from(s.vec3(vr))
 }
 
 impl NnPath3d {
@@ -176,11 +171,11 @@ impl NnPath3d {
     pub fn vehicle(s: &Store) -> Vehicle {
         use vr::*;
         Vehicle {
-            p: v3(s, P),
-            euler: v3(s, EULER),
-            nu1: v3(s, NU),
-            nu2: v3(s, NU + 3),
-            nu1_dot: v3(s, NU_DOT),
+            p: v3(s.vec3(P)),
+            euler: v3(s.vec3(EULER)),
+            nu1: v3(s.vec3(NU)),
+            nu2: v3(s.vec3(NU + 3)),
+            nu1_dot: v3(s.vec3(NU_DOT)),
         }
     }
 
@@ -188,10 +183,10 @@ impl NnPath3d {
     pub fn path(s: &Store) -> PathPoint {
         use vr::*;
         PathPoint {
-            p_d: v3(s, P_D),
-            t: v3(s, T),
-            n: v3(s, N),
-            b: v3(s, B),
+            p_d: v3(s.vec3(P_D)),
+            t: v3(s.vec3(T)),
+            n: v3(s.vec3(N)),
+            b: v3(s.vec3(B)),
             kappa: s.real[KAPPA as usize],
             torsion: s.real[TORSION as usize],
         }
@@ -261,6 +256,8 @@ impl NnPath3d {
 }
 
 impl Model for NnPath3d {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "nn_path3d",
@@ -281,28 +278,24 @@ impl Model for NnPath3d {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    /// The weights of the start values' `g0`; [`Model::initialize`] (or a loaded state) sets them.
     fn new(store: &Store) -> Self {
-        let cfg = Config::from_store(store).ok();
-        let g0 = cfg.as_ref().map_or([1.0; 2], |c| c.g0);
         NnPath3d {
-            w: Weights::initial(g0),
-            cfg,
+            w: Weights::initial(store.get(vars::var::G0)),
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         self.w = Weights::initial(cfg.g0);
-        self.write(&cfg, s);
-        self.cfg = Some(cfg);
+        self.write(cfg, s);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = self
-            .cfg
-            .as_ref()
-            .ok_or_else(|| ModelError::Error("model used before initialization".into()))?;
+    fn step(&mut self, cfg: &Config, s: &mut Store, _t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let e = Self::eval(cfg, &self.w, s);
         let mut w = self.w.clone();
         for i in 0..2 {
@@ -326,21 +319,15 @@ impl Model for NnPath3d {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            self.write(cfg, s);
-        }
+    /// `U_d`, the only tunable parameter, is read at every evaluation and the weights are kept,
+    /// so the default `parameters_changed` (nothing to rebuild) is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        self.write(cfg, s);
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
+    fn max_step(&self, _cfg: &Config, _s: &Store) -> f64 {
         // the adaptation is integrated with explicit Euler at the inputs of the step
         0.05
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        // U_d is the only tunable parameter; the weights are kept
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
     }
 
     fn save(&self, w: &mut StateWriter) {
