@@ -5,21 +5,25 @@
 //! `delta_r_cmd`, `delta_s_cmd` of the plant). Channel index 1 = pitch (stern planes), 2 = yaw
 //! (rudder).
 
-use fmu_export::{Variable, vector};
 use marine::remus::{self, Fins, Propeller};
 
 const CH: &[&str] = &[
     "pitch channel (sigma theta_e, stern planes)",
     "yaw channel (sigma psi_e, rudder)",
 ];
-const DOF: [(&str, &str, &str); 6] = [
-    ("u", "surge", "m/s"),
-    ("v", "sway", "m/s"),
-    ("w", "heave", "m/s"),
-    ("p", "roll rate", "rad/s"),
-    ("q", "pitch rate", "rad/s"),
-    ("r", "yaw rate", "rad/s"),
+/// Symbol (name) of each DOF of `nu`, for `{label}`.
+const DOF: &[&str] = &[
+    "u (surge)",
+    "v (sway)",
+    "w (heave)",
+    "p (roll rate)",
+    "q (pitch rate)",
+    "r (yaw rate)",
 ];
+/// The accelerations of `nu_dot`, for `{label}`.
+const DOF_RATE: &[&str] = &["du/dt", "dv/dt", "dw/dt", "dp/dt", "dq/dt", "dr/dt"];
+/// The network inputs of `rbf_span`, for `{label}`.
+const RBF_INPUT: &[&str] = &["error e (rad)", "error rate e' (rad/s)"];
 
 /// Default design speed \[m/s\].
 pub const U_D_DEFAULT: f64 = 1.5;
@@ -50,43 +54,6 @@ const ALL: &[&str] = &[
     "kappa",
     "torsion",
 ];
-
-// Per-element units, which one declaration line cannot state: built by hand.
-fn rbf_span(vr: u32) -> Vec<Variable> {
-    vector(vr, "rbf_span", 2, |vr, n, i| {
-        let (what, unit) = [("error e (rad)", "rad"), ("error rate e' (rad/s)", "rad/s")][i];
-        Variable::parameter(
-            vr,
-            n,
-            &format!("Half-span of the RBF centre grid along the network input {what}"),
-            0.5,
-        )
-        .unit(unit)
-        .min(1e-9)
-    })
-}
-fn nu(vr: u32) -> Vec<Variable> {
-    vector(vr, "nu", 6, |vr, n, i| {
-        let (x, what, unit) = DOF[i];
-        let start = if i == 0 { U_D_DEFAULT } else { 0.0 };
-        Variable::input(
-            vr,
-            n,
-            &format!("Body velocity over ground {x} ({what}), FRD (auv6 output nu)"),
-            start,
-        )
-        .unit(unit)
-    })
-}
-fn nu_dot(vr: u32) -> Vec<Variable> {
-    vector(vr, "nu_dot", 6, |vr, n, i| {
-        let d = format!(
-            "Body acceleration d{}/dt (auv6 output nu_dot); entries 1-3 are used",
-            DOF[i].0
-        );
-        Variable::input(vr, n, &d, 0.0).unit(if i < 3 { "m/s2" } else { "rad/s2" })
-    })
-}
 
 fmu_export::variables! {
     DELTA = 0: parameter Real "Delta" = 8.0,
@@ -119,7 +86,9 @@ fmu_export::variables! {
     G0 = 21: parameter Real "g0"[2] = nominal_g(U_D_DEFAULT),
         "Initial g weights (all nodes): default the REMUS 100 fin effectiveness -x_fin rho A CL U^2/M_jj at U = 1.5 m/s, {label}",
         unit "1/s2", min 1e-9, labels CH;
-    use [RBF_SPAN = 23] rbf_span(RBF_SPAN);
+    RBF_SPAN = 23: parameter Real "rbf_span"[2] = 0.5,
+        "Half-span of the RBF centre grid along the network input {label}", units &["rad", "rad/s"], min 1e-9,
+        labels RBF_INPUT;
     RBF_WIDTH = 25: parameter Real "rbf_width" = 1.0, "Gaussian width of the RBF nodes in grid spacings", min 1e-9;
     DELTA_MAX = 26: parameter Real "delta_max" = remus::DELTA_MAX, "Fin command limit (REMUS 100: 15 deg)",
         unit "rad", min 0.0;
@@ -157,8 +126,11 @@ fmu_export::variables! {
     P = 100: input Real "p"[3] = 0.0, "Vehicle position (auv6 output p), NED, {axis}", unit "m";
     EULER = 103: input Real "euler"[3] = 0.0, "Vehicle ZYX Euler angle (auv6 output euler): {label}", unit "rad",
         labels &["roll phi", "pitch theta", "yaw psi"];
-    use [NU = 106] nu(NU);
-    use [NU_DOT = 112] nu_dot(NU_DOT);
+    NU = 106: input Real "nu"[6] = [U_D_DEFAULT, 0.0, 0.0, 0.0, 0.0, 0.0],
+        "Body velocity over ground {label}, FRD (auv6 output nu)",
+        units &["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"], labels DOF;
+    NU_DOT = 112: input Real "nu_dot"[6] = 0.0, "Body acceleration {label} (auv6 output nu_dot); entries 1-3 are used",
+        units &["m/s2", "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2"], labels DOF_RATE;
     U = 118: input Real "U" = U_D_DEFAULT, "Speed over ground |nu1| (auv6 output U)", unit "m/s";
     P_D = 119: input Real "p_d"[3] = 0.0, "Path point p_d(varpi) (path output), NED, {axis}", unit "m";
     T = 122: input Real "t"[3] = [1.0, 0.0, 0.0], "Serret-Frenet unit tangent of the path (path output), NED, {axis}";
