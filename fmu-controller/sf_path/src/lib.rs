@@ -11,7 +11,7 @@
 mod doc;
 pub mod law;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
 use law::{Inputs, Params};
 
 /// Every input, in table order (the yaw moment depends on all of them).
@@ -67,11 +67,10 @@ fmu_export::variables! {
         feeds &["euler[3]", "psi_p", "nu[2]"];
 }
 
-/// The controller (stateless: everything is computed from the inputs).
+/// The controller (stateless: everything is computed from the inputs; its configuration is
+/// the checked [`Params`]).
 #[derive(Debug, Clone)]
-pub struct SfPath {
-    params: Option<Params>,
-}
+pub struct SfPath;
 
 fn params(s: &Store) -> Params {
     use vr::*;
@@ -103,6 +102,8 @@ fn inputs(s: &Store) -> Inputs {
 }
 
 impl Model for SfPath {
+    type Config = Params;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "sf_path",
@@ -122,26 +123,24 @@ impl Model for SfPath {
         table()
     }
 
-    fn new(store: &Store) -> Self {
-        let p = params(store);
-        SfPath {
-            params: p.check().ok().map(|_| p),
-        }
-    }
-
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Params, ModelError> {
         let p = params(s);
         p.check().map_err(ModelError::Error)?;
+        Ok(p)
+    }
+
+    fn new(_store: &Store) -> Self {
+        SfPath
+    }
+
+    /// Checks the gain condition at the initial sway speed (an initial input).
+    fn initialize(&mut self, p: &Params, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         p.check_gain(s.real[vr::V as usize]).map_err(ModelError::Error)?;
-        self.params = Some(p);
-        self.outputs(s, 0.0);
+        self.outputs(p, s, 0.0);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, _dt: f64, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let Some(p) = self.params.as_ref() else {
-            return Err(ModelError::Error("model used before initialization".into()));
-        };
+    fn step(&mut self, p: &Params, s: &mut Store, t: f64, _dt: f64, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let o = law::law(p, &inputs(s));
         if o.den.abs() < law::DEN_MIN {
             ctx.warn(&format!(
@@ -154,9 +153,8 @@ impl Model for SfPath {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
+    fn outputs(&mut self, p: &Params, s: &mut Store, _t: f64) {
         use vr::*;
-        let Some(p) = self.params.as_ref() else { return };
         let o = law::law(p, &inputs(s));
         for (v, x) in [
             (U_P, o.u_p),
@@ -176,12 +174,6 @@ impl Model for SfPath {
         ] {
             s.real[v as usize] = x;
         }
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
     }
 }
 
