@@ -1,7 +1,6 @@
 //! The variables of the `multirotor` FMU, one declaration each ([`fmu_export::variables!`]).
 //! Value references are pinned: they are the interface that scenarios and users rely on.
 
-use fmu_export::{BODY, Variable, vector};
 use plant_physics::rotors::{IRIS_ARM_LENGTH, IRIS_ROTORS};
 
 /// Lee, Leok, McClamroch 2010 quadrotor (REFERENCE.md).
@@ -21,20 +20,6 @@ pub const ROTORS: crate::rotor_params::RotorVrs = crate::rotor_params::RotorVrs 
 
 /// The wrench inputs the accelerations depend on directly.
 const WRENCH_DEPS: &[&str] = &["f", "f_ext"];
-
-/// `tau_applied[i]` depends on `tau[i]` alone: a feedthrough per element, which
-/// `variables!` does not express (its `feeds` holds for every element of an array).
-fn tau_applied() -> Vec<Variable> {
-    vector(vr::TAU_APPLIED, "tau_applied", 3, |vr, n, i| {
-        Variable::output(
-            vr,
-            n,
-            &format!("Actuator torque acting on the body (input or rotors), {}", BODY[i]),
-        )
-        .unit("N.m")
-        .feedthrough(&[format!("tau[{}]", i + 1)])
-    })
-}
 
 fmu_export::variables! {
     M = 0: parameter Real "m" = 4.34, "Vehicle mass (default: Lee et al. 2010 quadrotor)", unit "kg", min 1e-9;
@@ -113,7 +98,8 @@ fmu_export::variables! {
         "Specific force (accelerometer reading R^T (a - g e3)), body frame, {body}", unit "m/s2", feeds WRENCH_DEPS;
     F_APPLIED = 231: output Real "f_applied", "Thrust acting on the body after limits and ground/ceiling effect",
         unit "N", feeds &["f"];
-    use [TAU_APPLIED = 232] tau_applied();
+    TAU_APPLIED = 232: output Real "tau_applied"[3], "Actuator torque acting on the body (input or rotors), {body}",
+        unit "N.m", feeds &["tau[{i}]"];
     THRUST_RATIO = 235: output Real "thrust_ratio", "Ground/ceiling-effect thrust ratio in effect (1 when off)";
     W_ROTOR = 236: output Real "w_rotor"[8], "Speed of rotor {i} (rotor mode; 0 otherwise)", unit "rad/s";
 }
