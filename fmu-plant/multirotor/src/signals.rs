@@ -5,8 +5,19 @@
 //! controller places a block at its own value references (the pattern of
 //! [`crate::rotor_params`]), so names, units and descriptions agree across controllers. The
 //! same holds for the rigid-body parameters most laws assume (`m`, `g`, `J`: [`LawBodyVrs`]).
+//!
+//! The blocks also read what they declare ([`StateVrs::read`] a [`RigidBodyState`],
+//! [`FlatVrs::read`] a [`FlatReference`], [`HeadingVrs::read`], [`YawVrs::read`]), and
+//! [`CommandVrs`] writes the thrust, torque and rotor-speed commands a controller sends to the
+//! plant; [`gains`] holds the parameter checks the finite-time laws share.
 
-use fmu_export::{Variable, matrix3, vector};
+pub mod gains;
+
+use fmu_export::{Store, Variable, matrix3, vector};
+use nalgebra::Vector3;
+use plant_physics::linalg::{mat3, v3};
+use plant_physics::rotors::MAX_ROTORS;
+use plant_physics::{RigidBodyState, RotorFrame};
 
 /// The world axes (NED) in variable descriptions.
 pub const AXES: [&str; 3] = ["north (world x)", "east (world y)", "down (world z)"];
@@ -83,6 +94,24 @@ impl StateVrs {
         }));
         t
     }
+
+    /// The measured state in the store.
+    pub fn read(&self, s: &Store) -> RigidBodyState {
+        RigidBodyState {
+            p: v3(s.vec3(self.p)),
+            v: v3(s.vec3(self.v)),
+            r: mat3(s.mat3(self.r)),
+            omega: v3(s.vec3(self.omega)),
+        }
+    }
+}
+
+/// The reference's flat outputs as a law reads them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatReference {
+    /// Desired position, velocity, acceleration, jerk, snap, NED \[m/s^k\] (jerk and snap 0
+    /// when the block has none).
+    pub x: [Vector3<f64>; 5],
 }
 
 /// Where a controller keeps the reference's flat outputs (first value references of each
@@ -135,6 +164,14 @@ impl FlatVrs {
         }
         t
     }
+
+    /// The flat reference in the store (jerk and snap 0 when the block has none).
+    pub fn read(&self, s: &Store) -> FlatReference {
+        let at = |vr: Option<u32>| vr.map_or_else(Vector3::zeros, |vr| v3(s.vec3(vr)));
+        FlatReference {
+            x: [Some(self.p_d), Some(self.v_d), Some(self.a_d), self.j_d, self.s_d].map(at),
+        }
+    }
 }
 
 /// Where a controller keeps the desired heading direction `b1d[3]` and its first two time
@@ -177,6 +214,11 @@ impl HeadingVrs {
         ));
         t
     }
+
+    /// `b1d` and its two time derivatives in the store.
+    pub fn read(&self, s: &Store) -> [Vector3<f64>; 3] {
+        [self.b1d, self.b1d_dot, self.b1d_ddot].map(|vr| v3(s.vec3(vr)))
+    }
 }
 
 /// Where a controller keeps the desired yaw `psi_d` and its first two time derivatives.
@@ -207,6 +249,40 @@ impl YawVrs {
             Variable::input(self.psi_d_dot, "psi_d_dot", "Desired yaw rate", 0.0).unit("rad/s"),
             Variable::input(self.psi_d_ddot, "psi_d_ddot", "Desired yaw acceleration", 0.0).unit("rad/s2"),
         ]
+    }
+
+    /// `psi_d` and its two time derivatives in the store.
+    pub fn read(&self, s: &Store) -> [f64; 3] {
+        [self.psi_d, self.psi_d_dot, self.psi_d_ddot].map(|vr| s.real[vr as usize])
+    }
+}
+
+/// Where a controller writes its commands to the plant: the thrust `f`, the torque `tau[3]`
+/// (wrench mode) and the rotor speeds `w_cmd[MAX_ROTORS]` (rotor mode). The controller
+/// declares these outputs itself (their feedthrough is its own).
+#[derive(Debug, Clone, Copy)]
+pub struct CommandVrs {
+    /// Real `f` [N].
+    pub f: u32,
+    /// Real `tau[1..3]` [N.m].
+    pub tau: u32,
+    /// Real `w_cmd[1..MAX_ROTORS]` [rad/s].
+    pub w_cmd: u32,
+}
+
+impl CommandVrs {
+    /// The block at `f`, `tau`, `w_cmd`.
+    pub const fn new(f: u32, tau: u32, w_cmd: u32) -> Self {
+        CommandVrs { f, tau, w_cmd }
+    }
+
+    /// Writes the thrust `f`, the torque `tau` and the rotor speeds of the inverse allocation
+    /// of `frame`, `sqrt(max(T_i, 0)/k_f)` with `T = A^+ [f; tau]` (0 beyond its rotors).
+    pub fn write(&self, s: &mut Store, frame: &RotorFrame, f: f64, tau: &Vector3<f64>) {
+        s.real[self.f as usize] = f;
+        s.set_vec3(self.tau, (*tau).into());
+        let w = frame.speeds_from_thrusts(&frame.thrusts_from_wrench(f, tau));
+        s.real[self.w_cmd as usize..self.w_cmd as usize + MAX_ROTORS].copy_from_slice(&w);
     }
 }
 
@@ -325,6 +401,18 @@ mod tests {
             ..flat
         };
         assert_eq!(without.inputs().len(), 9);
+        // the readers see what the blocks declare
+        let mut s = s;
+        s.set_vec3(10, [1.0, 2.0, 3.0]);
+        s.set_vec3(37, [4.0, 5.0, 6.0]);
+        s.real[53] = 0.5;
+        let x = state.read(&s);
+        assert_eq!(x.p, nalgebra::Vector3::new(1.0, 2.0, 3.0));
+        assert_eq!(x.r, nalgebra::Matrix3::identity());
+        assert_eq!(flat.read(&s).x[3], nalgebra::Vector3::new(4.0, 5.0, 6.0));
+        assert_eq!(without.read(&s).x[3], nalgebra::Vector3::zeros());
+        assert_eq!(heading.read(&s)[0], nalgebra::Vector3::x());
+        assert_eq!(yaw.read(&s), [0.0, 0.5, 0.0]);
         assert_eq!(names("w", 2), ["w[1]", "w[2]"]);
         assert_eq!(matrix_names("R")[5], "R[2,3]");
     }
