@@ -50,6 +50,7 @@
 //!   derivatives.
 
 use nalgebra::{Matrix3, Vector3};
+use plant_physics::RigidBodyState;
 use plant_physics::so3;
 
 /// A vector and its first two time derivatives.
@@ -91,19 +92,6 @@ impl Params {
             thrust_limits: None,
         }
     }
-}
-
-/// Measured state (the plant's outputs).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
-    /// Position, NED \[m\].
-    pub p: Vector3<f64>,
-    /// Velocity, NED \[m/s\].
-    pub v: Vector3<f64>,
-    /// Attitude `world_from_body`.
-    pub r: Matrix3<f64>,
-    /// Angular velocity, body frame \[rad/s\].
-    pub omega: Vector3<f64>,
 }
 
 /// Reference (the reference FMU's outputs).
@@ -236,7 +224,7 @@ pub fn command(u: &Jet3, b1d: &Jet3, r: &Matrix3<f64>, force_eps: f64) -> Comman
 }
 
 /// The complete law of the module docs.
-pub fn control(k: &Params, x: &State, d: &Reference) -> Output {
+pub fn control(k: &Params, x: &RigidBodyState, d: &Reference) -> Output {
     let e3 = Vector3::z();
     let m = k.m;
     let mg = m * k.g;

@@ -20,33 +20,19 @@ pub mod gains;
 pub mod law;
 mod vars;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
-use nalgebra::{Matrix3, Vector3};
-use plant_physics::RotorFrame;
-use plant_physics::rotors::MAX_ROTORS;
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
+use plant_physics::linalg::{mat3, rows};
+use plant_physics::{RigidBodyState, RotorFrame};
 
 pub use vars::vr;
 
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// What the geometric controller derives from its parameters: the law's parameters, the rotor
+/// frame of the inverse allocation and the inertia bounds of the gain checks.
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     params: law::Params,
     frame: RotorFrame,
     inertia_bounds: (f64, f64),
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
-}
-
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
 }
 
 impl Config {
@@ -97,42 +83,28 @@ impl Config {
     }
 }
 
-/// The geometric tracking controller (stateless).
+/// The geometric tracking controller (stateless: its configuration is all it needs).
 #[derive(Debug, Clone)]
-pub struct Geometric {
-    cfg: Option<Config>,
-}
+pub struct Geometric;
 
 impl Geometric {
     /// The measured state from the inputs.
-    pub fn state(s: &Store) -> law::State {
-        use vr::*;
-        law::State {
-            p: v3(s.vec3(P)),
-            v: v3(s.vec3(V)),
-            r: mat3(s.mat3(R)),
-            omega: v3(s.vec3(OMEGA)),
-        }
+    pub fn state(s: &Store) -> RigidBodyState {
+        vars::STATE.read(s)
     }
 
     /// The reference from the inputs.
     pub fn reference(s: &Store) -> law::Reference {
-        use vr::*;
         law::Reference {
-            x: [P_D, V_D, A_D, J_D, S_D].map(|b| v3(s.vec3(b))),
-            b1d: [B1D, B1D_DOT, B1D_DDOT].map(|b| v3(s.vec3(b))),
+            x: vars::FLAT.read(s).x,
+            b1d: vars::HEADING.read(s),
         }
     }
 
     fn compute(cfg: &Config, s: &mut Store) -> law::Output {
         use vr::*;
         let out = law::control(&cfg.params, &Self::state(s), &Self::reference(s));
-        s.real[F as usize] = out.f;
-        s.set_vec3(TAU, out.tau.into());
-        let w = cfg
-            .frame
-            .speeds_from_thrusts(&cfg.frame.thrusts_from_wrench(out.f, &out.tau));
-        s.real[W_CMD as usize..W_CMD as usize + MAX_ROTORS].copy_from_slice(&w);
+        vars::COMMAND.write(s, &cfg.frame, out.f, &out.tau);
         s.set_vec3(E_X, out.e_x.into());
         s.real[E_X_NORM as usize] = out.e_x.norm();
         s.set_vec3(E_V, out.e_v.into());
@@ -144,11 +116,43 @@ impl Geometric {
         s.set_vec3(OMEGA_C_DOT, out.cmd.omega_c_dot.into());
         out
     }
+}
 
-    /// Validates the parameters and runs the checks of [`gains`] on the current inputs.
-    fn configure(s: &mut Store, ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
-        let out = Self::compute(&cfg, s);
+impl Model for Geometric {
+    type Config = Config;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            identifier: "geometric",
+            name: "Tern geometric tracking controller on SE(3)",
+            description: "Lee, Leok, McClamroch 2010 geometric tracking controller (seed 004) in NED with thrust along \
+                          -b3: thrust, body moment and rotor-speed commands from position, velocity, attitude and \
+                          angular velocity and a reference to snap; analytic commanded angular velocity and \
+                          acceleration.",
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: 1e-3,
+            documentation: doc::HTML,
+        }
+    }
+
+    fn variables() -> Vec<Variable> {
+        vars::table()
+    }
+
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
+    fn new(_store: &Store) -> Self {
+        // The configuration is rebuilt from the parameters, so a deserialized FMU state is
+        // complete: the controller has no state to save.
+        Geometric
+    }
+
+    /// Computes the outputs and runs the checks of [`gains`] on the initial inputs.
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let out = Self::compute(cfg, s);
         let p = &cfg.params;
         let cond = gains::Conditions {
             m: p.m,
@@ -175,66 +179,17 @@ impl Geometric {
                 out.cmd.degenerate
             ));
         }
-        Ok(cfg)
-    }
-}
-
-impl Model for Geometric {
-    fn info() -> ModelInfo {
-        ModelInfo {
-            identifier: "geometric",
-            name: "Tern geometric tracking controller on SE(3)",
-            description: "Lee, Leok, McClamroch 2010 geometric tracking controller (seed 004) in NED with thrust along \
-                          -b3: thrust, body moment and rotor-speed commands from position, velocity, attitude and \
-                          angular velocity and a reference to snap; analytic commanded angular velocity and \
-                          acceleration.",
-            start_time: 0.0,
-            stop_time: 10.0,
-            step_size: 1e-3,
-            documentation: doc::HTML,
-        }
-    }
-
-    fn variables() -> Vec<Variable> {
-        vars::table()
-    }
-
-    fn new(store: &Store) -> Self {
-        // Rebuilt from the parameters, so a deserialized FMU state is complete: the
-        // controller has no state to save.
-        Geometric {
-            cfg: Config::from_store(store).ok(),
-        }
-    }
-
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Self::configure(s, ctx)?);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.cfg.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(&mut self, _: &Config, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, s);
-        }
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        // Tunable gains: re-validate (positivity) without the initial-condition checks.
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
+    /// The tunable gains are re-validated by [`Model::configure`] (without the initial-condition
+    /// checks), so the default `parameters_changed` is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        Self::compute(cfg, s);
     }
 }
 

@@ -4,8 +4,11 @@
 use super::*;
 use fmu_export::Logger;
 use fmu_export::local::{ClosedLoop, Local};
-use law::{Params, Reference, State, control};
+use law::{Params, Reference, control};
+use nalgebra::{Matrix3, Vector3};
 use plant_physics::FramePreset;
+use plant_physics::linalg::{mat3, rows, v3};
+use plant_physics::rotors::MAX_ROTORS;
 use plant_physics::{RigidBody, RigidBodyState, Wrench, so3};
 use reference::trajectory::{self, Flat};
 
@@ -21,8 +24,8 @@ fn reference_of(f: &Flat) -> Reference {
 
 /// The state on the reference: x = x_d, v = v_d, R = R_c, Omega = Omega_c (a fixed point:
 /// R_c does not depend on R, Omega_c not on Omega).
-fn on_track(k: &Params, d: &Reference) -> State {
-    let mut x = State {
+fn on_track(k: &Params, d: &Reference) -> RigidBodyState {
+    let mut x = RigidBodyState {
         p: d.x[0],
         v: d.x[1],
         r: Matrix3::identity(),
@@ -61,7 +64,7 @@ fn rel(a: Vector3<f64>, b: Vector3<f64>) -> f64 {
 fn hover_gives_exactly_m_g_and_zero_torque() {
     let k = Params::lee();
     let p = Vector3::new(1.0, -2.0, -3.0);
-    let x = State {
+    let x = RigidBodyState {
         p,
         v: Vector3::zeros(),
         r: Matrix3::identity(),
@@ -75,7 +78,7 @@ fn hover_gives_exactly_m_g_and_zero_torque() {
     // through the model, with the default parameters (Lee et al.) and default inputs
     let mut c = Local::<Geometric>::new(|s| s.set_vec3(vr::P, p.into())).unwrap();
     c.store.set_vec3(vr::P_D, p.into());
-    c.model.outputs(&mut c.store, 0.0);
+    c.refresh();
     assert_eq!(c.get("f"), 4.34 * 9.81);
     assert_eq!(c.store.vec3(vr::TAU), [0.0; 3]);
     let w_hover = (4.34 * 9.81 / 4.0 / plant_physics::rotors::IRIS_ROTORS.k_f).sqrt();
@@ -173,7 +176,7 @@ fn omega_c_and_omega_c_dot_match_finite_differences_in_a_closed_loop_transient()
     let h = 1e-3;
     let wrench = |t: f64, s: &RigidBodyState| {
         let d = reference_of(&trajectory::lee_helix(t));
-        let x = State {
+        let x = RigidBodyState {
             p: s.p,
             v: s.v,
             r: s.r,
@@ -194,7 +197,7 @@ fn omega_c_and_omega_c_dot_match_finite_differences_in_a_closed_loop_transient()
         let d = reference_of(&trajectory::lee_helix(t));
         let out = control(
             &k,
-            &State {
+            &RigidBodyState {
                 p: s.p,
                 v: s.v,
                 r: s.r,
@@ -246,7 +249,7 @@ fn closed_loop_position_error_is_the_linear_error_dynamics_once_attitude_converg
         let d = reference_of(&trajectory::lee_helix(t));
         control(
             &k,
-            &State {
+            &RigidBodyState {
                 p: s.p,
                 v: s.v,
                 r: s.r,
@@ -292,13 +295,13 @@ fn mirrored_inputs_give_mirrored_outputs() {
     let s = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
     let k = Params::lee();
     let d = reference_of(&trajectory::lee_helix(0.7));
-    let x = State {
+    let x = RigidBodyState {
         p: d.x[0] + Vector3::new(0.1, -0.2, 0.3),
         v: d.x[1] + Vector3::new(-0.3, 0.5, 0.2),
         r: so3::exp(&Vector3::new(0.3, -0.4, 1.1)),
         omega: Vector3::new(0.4, -0.9, 1.3),
     };
-    let xm = State {
+    let xm = RigidBodyState {
         p: s * x.p,
         v: s * x.v,
         r: s * x.r * s,
@@ -331,7 +334,7 @@ fn degenerate_commands_stay_finite() {
     // free fall demanded: A = 0 (a_d = g e3)
     let mut d = Reference::hover(Vector3::zeros());
     d.x[2] = Vector3::new(0.0, 0.0, k.g);
-    let x = State {
+    let x = RigidBodyState {
         p: Vector3::zeros(),
         v: Vector3::zeros(),
         r: so3::exp(&Vector3::new(0.2, 0.0, 0.0)),
@@ -352,7 +355,7 @@ fn degenerate_commands_stay_finite() {
 #[test]
 fn thrust_clip_applies_only_when_asked() {
     let mut k = Params::lee();
-    let x = State {
+    let x = RigidBodyState {
         p: Vector3::zeros(),
         v: Vector3::zeros(),
         r: so3::rotation_about_axis(&Vector3::x(), 178.2f64.to_radians()),
@@ -411,7 +414,7 @@ fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
         let mut c = Local::<Geometric>::new(|s| s.integer[vr::FRAME as usize] = frame).unwrap();
         c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
         c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.model.outputs(&mut c.store, 0.0);
+        c.refresh();
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];

@@ -3,7 +3,7 @@
 //! Input names equal the output names of the `multirotor` and `reference` FMUs, output
 //! names equal the `multirotor` inputs.
 
-use multirotor::signals::{FlatVrs, HeadingVrs, LawBodyVrs, StateVrs};
+use multirotor::signals::{CommandVrs, FlatVrs, HeadingVrs, LawBodyVrs, StateVrs};
 use plant_physics::rotors::MAX_ROTORS;
 
 /// The rotor-frame parameter block, shared by the plant and the controllers that command its
@@ -17,6 +17,15 @@ pub const ROTORS: multirotor::rotor_params::RotorVrs = multirotor::rotor_params:
     k_m: vr::K_M,
     rotor_azimuth: vr::ROTOR_AZIMUTH,
 };
+
+/// The measured state (the plant's outputs).
+pub const STATE: StateVrs = StateVrs::new(vr::P, vr::V, vr::R, vr::OMEGA);
+/// The reference's flat outputs, to snap.
+pub const FLAT: FlatVrs = FlatVrs::new(vr::P_D, vr::V_D, vr::A_D).with_jerk_snap(vr::J_D, vr::S_D);
+/// The reference's heading.
+pub const HEADING: HeadingVrs = HeadingVrs::new(vr::B1D, vr::B1D_DOT, vr::B1D_DDOT);
+/// The commands to the plant.
+pub const COMMAND: CommandVrs = CommandVrs::new(vr::F, vr::TAU, vr::W_CMD);
 
 /// Lee, Leok, McClamroch 2010: the quadrotor's mass \[kg\]; their gains are kx = 16*m, kv = 5.6*m.
 pub const LEE_MASS: f64 = 4.34;
@@ -63,11 +72,10 @@ fmu_export::variables! {
         ROTORS.variables();
 
     // inputs: the plant's outputs
-    use [P = 100, V = 103, R = 106, OMEGA = 115] StateVrs::new(P, V, R, OMEGA).inputs();
+    use [P = 100, V = 103, R = 106, OMEGA = 115] STATE.inputs();
     // inputs: the reference's outputs
-    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130]
-        FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs();
-    use [B1D = 133, B1D_DOT = 136, B1D_DDOT = 139] HeadingVrs::new(B1D, B1D_DOT, B1D_DDOT).inputs();
+    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130] FLAT.inputs();
+    use [B1D = 133, B1D_DOT = 136, B1D_DDOT = 139] HEADING.inputs();
 
     // outputs, with their exact direct feedthrough
     F = 200: output Real "f", "Total thrust command along -b3 (signed unless limit_thrust)", unit "N",
