@@ -68,6 +68,7 @@
 //! cancel, so the diagnostic `V_rot` uses it. `s_K^T s_K` is regularised with `eps_s^2` as above.
 
 use nalgebra::{Matrix3, Vector3};
+use plant_physics::RigidBodyState;
 use plant_physics::so3;
 
 use crate::jet::V;
@@ -143,19 +144,6 @@ impl Params {
             thrust_limits: None,
         }
     }
-}
-
-/// Measured state (the plant's outputs).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
-    /// Position `b`, NED \[m\].
-    pub p: Vector3<f64>,
-    /// Velocity, NED \[m/s\].
-    pub v: Vector3<f64>,
-    /// Attitude `world_from_body`.
-    pub r: Matrix3<f64>,
-    /// Angular velocity, body frame \[rad/s\].
-    pub omega: Vector3<f64>,
 }
 
 /// Reference (the reference FMU's outputs).
@@ -332,7 +320,7 @@ pub fn s_k_dot(kk: &Vector3<f64>, q: &Matrix3<f64>, omega: &Vector3<f64>) -> Vec
 }
 
 /// The complete law of the module docs.
-pub fn control(k: &Params, x: &State, d: &Reference) -> Output {
+pub fn control(k: &Params, x: &RigidBodyState, d: &Reference) -> Output {
     let e3 = Vector3::z();
     let z3 = Vector3::zeros();
     let r3 = x.r.column(2).into_owned();

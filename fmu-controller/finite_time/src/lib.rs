@@ -22,37 +22,19 @@ pub mod jet;
 pub mod law;
 mod vars;
 
-use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
-use nalgebra::{Matrix3, Vector3};
-use plant_physics::RotorFrame;
-use plant_physics::rotors::MAX_ROTORS;
+use fmu_export::{Ctx, Model, ModelError, ModelInfo, Store, Variable};
+use multirotor::signals::gains as checks;
+use plant_physics::linalg::{mat3, rows, v3};
+use plant_physics::{RigidBodyState, RotorFrame};
 
 pub use vars::vr;
 
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// What the finite-time controller derives from its parameters: the law's parameters and the
+/// rotor frame of the inverse allocation.
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     params: law::Params,
     frame: RotorFrame,
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
-}
-
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
-
-/// The rotor frame of the `frame`, `arm_length`, `k_f`, `k_m`, `rotor_*` parameters.
-fn rotor_frame(s: &Store) -> Result<RotorFrame, String> {
-    crate::vars::ROTORS.frame(s)
 }
 
 impl Config {
@@ -117,47 +99,33 @@ impl Config {
                 projection: s.boolean[THRUST_PROJECTION as usize],
                 thrust_limits,
             },
-            frame: rotor_frame(s)?,
+            frame: crate::vars::ROTORS.frame(s)?,
         })
     }
 }
 
-/// The finite-time controller (stateless).
+/// The finite-time controller (stateless: its configuration is all it needs).
 #[derive(Debug, Clone)]
-pub struct FiniteTime {
-    cfg: Option<Config>,
-}
+pub struct FiniteTime;
 
 impl FiniteTime {
     /// The measured state from the inputs.
-    pub fn state(s: &Store) -> law::State {
-        use vr::*;
-        law::State {
-            p: v3(s.vec3(P)),
-            v: v3(s.vec3(V)),
-            r: mat3(s.mat3(R)),
-            omega: v3(s.vec3(OMEGA)),
-        }
+    pub fn state(s: &Store) -> RigidBodyState {
+        vars::STATE.read(s)
     }
 
     /// The reference from the inputs.
     pub fn reference(s: &Store) -> law::Reference {
-        use vr::*;
         law::Reference {
-            x: [P_D, V_D, A_D, J_D, S_D].map(|b| v3(s.vec3(b))),
-            b1d: [B1D, B1D_DOT, B1D_DDOT].map(|b| v3(s.vec3(b))),
+            x: vars::FLAT.read(s).x,
+            b1d: vars::B1D_HEADING.read(s),
         }
     }
 
     fn compute(cfg: &Config, s: &mut Store) -> law::Output {
         use vr::*;
         let out = law::control(&cfg.params, &Self::state(s), &Self::reference(s));
-        s.real[F as usize] = out.f;
-        s.set_vec3(TAU, out.tau.into());
-        let w = cfg
-            .frame
-            .speeds_from_thrusts(&cfg.frame.thrusts_from_wrench(out.f, &out.tau));
-        s.real[W_CMD as usize..W_CMD as usize + MAX_ROTORS].copy_from_slice(&w);
+        vars::COMMAND.write(s, &cfg.frame, out.f, &out.tau);
         s.real[F_DOT as usize] = out.f_dot;
         s.set_vec3(E_B, out.e_b.into());
         s.real[E_B_NORM as usize] = out.e_b.norm();
@@ -180,6 +148,8 @@ impl FiniteTime {
 }
 
 impl Model for FiniteTime {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "finite_time",
@@ -199,56 +169,42 @@ impl Model for FiniteTime {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        // Rebuilt from the parameters, so a deserialized FMU state is complete.
-        FiniteTime {
-            cfg: Config::from_store(store).ok(),
-        }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
-        let out = Self::compute(&cfg, s);
+    fn new(_store: &Store) -> Self {
+        // The configuration is rebuilt from the parameters, so a deserialized FMU state is
+        // complete.
+        FiniteTime
+    }
+
+    /// Computes the outputs and runs the checks of [`gains`] on the initial inputs.
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let out = Self::compute(cfg, s);
         let p = &cfg.params;
         let eps = [(p.eps_b, "eps_b"), (p.eps_sigma, "eps_sigma"), (p.eps_s, "eps_s")];
-        for (level, msg) in gains::findings(&p.kk, eps, out.phi, out.s_k.norm(), out.v_tr, out.v_rot) {
-            match level {
-                gains::Level::Warning => ctx.warn(&msg),
-                gains::Level::Info => ctx.info(&msg),
-            }
-        }
+        checks::log(
+            ctx,
+            gains::findings(&p.kk, eps, out.phi, out.s_k.norm(), out.v_tr, out.v_rot),
+        );
         if out.degenerate.force || out.degenerate.heading {
             ctx.info(&format!(
                 "initial command is degenerate ({:?}): fallback axes are used (see the documentation)",
                 out.degenerate
             ));
         }
-        self.cfg = Some(cfg);
         Ok(())
     }
 
-    fn step(&mut self, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        if self.cfg.is_none() {
-            return Err(ModelError::Error("model used before initialization".into()));
-        }
+    fn step(&mut self, _: &Config, _s: &mut Store, _t: f64, _dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, s);
-        }
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
-    }
-
-    fn save(&self, _w: &mut StateWriter) {}
-
-    fn load(&mut self, _r: &mut StateReader<'_>) -> Result<(), StateError> {
-        Ok(())
+    /// The tunable gains are re-validated by [`Model::configure`], so the default
+    /// `parameters_changed` is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        Self::compute(cfg, s);
     }
 }
 

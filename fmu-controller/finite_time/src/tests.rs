@@ -4,8 +4,11 @@
 use super::*;
 use fmu_export::Logger;
 use fmu_export::local::{ClosedLoop, Local};
-use law::{Params, Reference, State, control};
+use law::{Params, Reference, control};
+use nalgebra::{Matrix3, Vector3};
 use plant_physics::FramePreset;
+use plant_physics::linalg::{rows, v3};
+use plant_physics::rotors::MAX_ROTORS;
 use plant_physics::so3;
 use reference::trajectory::{self, Flat};
 
@@ -64,10 +67,6 @@ fn close(a: Vector3<f64>, b: Vector3<f64>, tol: f64, what: &str) {
     assert!((a - b).norm() <= tol * b.norm().max(1.0), "{what}: {a:?} vs {b:?}");
 }
 
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
-
 fn with_heading(h: law::Heading) -> Params {
     Params {
         heading: h,
@@ -77,8 +76,8 @@ fn with_heading(h: law::Heading) -> Params {
 
 /// The state on the reference: b = b_d, v = v_d, R = R_d, Omega = Omega_d (a fixed point:
 /// R_d depends on R only through the thrust in u', Omega_d on Omega not at all).
-fn on_track(k: &Params, d: &Reference) -> State {
-    let mut x = State {
+fn on_track(k: &Params, d: &Reference) -> RigidBodyState {
+    let mut x = RigidBodyState {
         p: d.x[0],
         v: d.x[1],
         r: Matrix3::identity(),
@@ -101,8 +100,8 @@ fn eq8_frame(u: Vector3<f64>) -> Matrix3<f64> {
     Matrix3::from_columns(&[r2.cross(&r3), r2, r3])
 }
 
-fn generic_state(d: &Reference) -> State {
-    State {
+fn generic_state(d: &Reference) -> RigidBodyState {
+    RigidBodyState {
         p: d.x[0] + Vector3::new(0.1, -0.2, 0.3),
         v: d.x[1] + Vector3::new(-0.3, 0.5, 0.2),
         r: so3::exp(&Vector3::new(0.3, -0.4, 1.1)),
@@ -117,7 +116,7 @@ fn generic_state(d: &Reference) -> State {
 fn hover_with_the_reference_heading_is_exactly_m_g_and_zero_torque() {
     let k = with_heading(law::Heading::Reference);
     let p = Vector3::new(1.0, -2.0, -3.0);
-    let x = State {
+    let x = RigidBodyState {
         p,
         v: Vector3::zeros(),
         r: Matrix3::identity(),
@@ -159,7 +158,7 @@ fn eq8_gives_a_transverse_vector_and_a_45_degree_heading_at_hover() {
     let k = Params::seed001();
     let p = Vector3::new(0.0, 0.0, -1.0);
     let d = Reference::hover(p);
-    let x0 = State {
+    let x0 = RigidBodyState {
         p,
         v: Vector3::zeros(),
         r: Matrix3::identity(),
@@ -172,7 +171,7 @@ fn eq8_gives_a_transverse_vector_and_a_45_degree_heading_at_hover() {
     assert!((r_d - eq8_frame(Vector3::z())).amax() < 1e-15);
     // with R = R_d the law is hover: f = m g, tau = 0 up to the rounding the non-Lipschitz
     // finite-time term amplifies (|Psi| ~ 1e-15 gives |Psi|^(2/p - 1) ~ 1e-9)
-    let out = control(&k, &State { r: r_d, ..x0 }, &d);
+    let out = control(&k, &RigidBodyState { r: r_d, ..x0 }, &d);
     assert_eq!(out.f, k.m * k.g);
     assert!(out.tau.norm() < 1e-8 && out.att_angle < 1e-15, "{:?}", out.tau);
     // and from R = I the error is the 45 degree yaw
@@ -242,7 +241,7 @@ fn s_k_is_the_gradient_of_the_morse_function_and_w_its_rate() {
 
 /// The closed loop with the law at every integrator stage (continuous-time feedback) on the
 /// seed 001 setup, sampled every `h`.
-fn continuous_run(k: &Params, h: f64, n: usize) -> Vec<(f64, State, law::Output)> {
+fn continuous_run(k: &Params, h: f64, n: usize) -> Vec<(f64, RigidBodyState, law::Output)> {
     let body = plant_physics::RigidBody::new(k.m, k.j).unwrap();
     let mut s = plant_physics::RigidBodyState {
         p: Vector3::new(0.0, 0.35, 0.0),
@@ -250,7 +249,7 @@ fn continuous_run(k: &Params, h: f64, n: usize) -> Vec<(f64, State, law::Output)
         r: Matrix3::identity(),
         omega: Vector3::new(0.0, 0.0, 1.0),
     };
-    let state = |s: &plant_physics::RigidBodyState| State {
+    let state = |s: &plant_physics::RigidBodyState| RigidBodyState {
         p: s.p,
         v: s.v,
         r: s.r,
@@ -322,7 +321,7 @@ fn the_translational_law_decreases_v_tr_as_derived_and_arrives_in_finite_time() 
     let e3 = Vector3::z();
     let beta = 1.0 - 1.0 / k.p_tr;
     let u_of = |t: f64, p: Vector3<f64>, v: Vector3<f64>| {
-        let x = State {
+        let x = RigidBodyState {
             p,
             v,
             r: Matrix3::identity(),
@@ -394,7 +393,7 @@ fn mirrored_inputs_give_mirrored_outputs() {
     let mut d = helix(0.7);
     d.b1d = reference_of(&trajectory::lee_helix(0.3)).b1d;
     let x = generic_state(&d);
-    let xm = State {
+    let xm = RigidBodyState {
         p: s * x.p,
         v: s * x.v,
         r: s * x.r * s,
@@ -423,7 +422,7 @@ fn degenerate_commands_stay_finite() {
     // free fall demanded: u = 0
     let mut d = Reference::hover(Vector3::zeros());
     d.x[2] = Vector3::new(0.0, 0.0, k.g);
-    let x = State {
+    let x = RigidBodyState {
         p: Vector3::zeros(),
         v: Vector3::zeros(),
         r: so3::exp(&Vector3::new(0.2, 0.0, 0.0)),
@@ -453,7 +452,7 @@ fn degenerate_commands_stay_finite() {
         eps_s: 0.0,
         ..with_heading(law::Heading::Reference)
     };
-    let x0 = State {
+    let x0 = RigidBodyState {
         r: Matrix3::identity(),
         ..x
     };
@@ -509,7 +508,7 @@ fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
         .unwrap();
         c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
         c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.model.outputs(&mut c.store, 0.0);
+        c.refresh();
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];

@@ -3,13 +3,22 @@
 //! Input names equal the output names of the `multirotor` and `reference` FMUs, output
 //! names equal the `multirotor` inputs.
 
-use multirotor::signals::{FlatVrs, HeadingVrs, LawBodyVrs, StateVrs};
+use multirotor::signals::{CommandVrs, FlatVrs, HeadingVrs, LawBodyVrs, StateVrs};
 use plant_physics::rotors::MAX_ROTORS;
 
 /// `d` times the identity: the start of a symmetric positive definite gain matrix.
 const fn diag(d: f64) -> [[f64; 3]; 3] {
     [[d, 0.0, 0.0], [0.0, d, 0.0], [0.0, 0.0, d]]
 }
+
+/// The measured state (the plant's outputs).
+pub const STATE: StateVrs = StateVrs::new(vr::P, vr::V, vr::R, vr::OMEGA);
+/// The reference's flat outputs, to snap.
+pub const FLAT: FlatVrs = FlatVrs::new(vr::P_D, vr::V_D, vr::A_D).with_jerk_snap(vr::J_D, vr::S_D);
+/// The reference's heading.
+pub const B1D_HEADING: HeadingVrs = HeadingVrs::new(vr::B1D, vr::B1D_DOT, vr::B1D_DDOT);
+/// The commands to the plant.
+pub const COMMAND: CommandVrs = CommandVrs::new(vr::F, vr::TAU, vr::W_CMD);
 
 /// The rotor-frame parameter block, shared by the plant and the controllers that command its
 /// rotors ([`multirotor::rotor_params`]).
@@ -72,11 +81,10 @@ fmu_export::variables! {
         ROTORS.variables();
 
     // inputs: the plant's outputs
-    use [P = 100, V = 103, R = 106, OMEGA = 115] StateVrs::new(P, V, R, OMEGA).inputs();
+    use [P = 100, V = 103, R = 106, OMEGA = 115] STATE.inputs();
     // inputs: the reference's outputs
-    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130]
-        FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs();
-    use [B1D = 133, B1D_DOT = 136, B1D_DDOT = 139] HeadingVrs::new(B1D, B1D_DOT, B1D_DDOT).inputs();
+    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130] FLAT.inputs();
+    use [B1D = 133, B1D_DOT = 136, B1D_DDOT = 139] B1D_HEADING.inputs();
 
     // outputs
     F = 200: output Real "f", "Total thrust along -b3: m u . R e3 (or m |u|), u of eq. (6)", unit "N",
