@@ -14,48 +14,13 @@
 //!    of `e_Omega`, `T <= V_rot(0)^(1-1/p) / ((1-1/p) c^(1/p))`, `c = 2 lambda_min(L) /
 //!    lambda_max(J)` (from `V_rot' = -(e^T L e)^(1/p)`, first talk, eq. 4).
 
-use nalgebra::{Complex, Matrix3, SymmetricEigen};
+use nalgebra::Complex;
 
-/// Eigenvalues `(min, max)` of a symmetric positive definite matrix, or why not.
-pub fn spd_bounds(a: &Matrix3<f64>, name: &str) -> Result<(f64, f64), String> {
-    if a.iter().any(|x| !x.is_finite()) {
-        return Err(format!("{name} has non-finite entries"));
-    }
-    let asym = (a - a.transpose()).amax();
-    if asym > 1e-12 * a.amax().max(1e-300) {
-        return Err(format!(
-            "{name} is not symmetric (largest |{name} - {name}^T| entry {asym:.3e})"
-        ));
-    }
-    let e = SymmetricEigen::new(*a).eigenvalues;
-    let (lo, hi) = (e.min(), e.max());
-    if lo.is_nan() || lo <= 0.0 {
-        return Err(format!(
-            "{name} is not positive definite (smallest eigenvalue {lo:.3e})"
-        ));
-    }
-    Ok((lo, hi))
-}
-
-/// A positive finite gain, or the error naming it and the theorem.
-pub fn positive(x: f64, name: &str, why: &str) -> Result<f64, String> {
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("gain {name} = {x} must be positive ({why})"))
-    }
-}
+pub use multirotor::signals::gains::{Level, positive, spd_bounds};
 
 /// The exponent of a finite-time term, in the open interval (1, 2).
 pub fn exponent(p: f64, name: &str) -> Result<f64, String> {
-    if p > 1.0 && p < 2.0 {
-        Ok(p)
-    } else {
-        Err(format!(
-            "exponent {name} = {p} must lie in the open interval (1, 2) (seed 001, first talk: finite-time \
-             angular-velocity theorem)"
-        ))
-    }
+    multirotor::signals::gains::exponent(p, name, "seed 001, first talk: finite-time angular-velocity theorem")
 }
 
 /// The three roots of eq. (3): `-alpha` and the roots of `s^2 + zeta s + lambda`.
@@ -72,15 +37,6 @@ pub fn roots(alpha: f64, zeta: f64, lambda: f64) -> [Complex<f64>; 3] {
         (Complex::new(-0.5 * zeta, 0.5 * s), Complex::new(-0.5 * zeta, -0.5 * s))
     };
     [Complex::new(-alpha, 0.0), a, b]
-}
-
-/// Severity of a finding.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Level {
-    /// Logged in `logEvents`.
-    Info,
-    /// Logged as a warning (the call returns `fmi2Warning`).
-    Warning,
 }
 
 /// Items 2 and 3 of the module docs.

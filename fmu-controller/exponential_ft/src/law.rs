@@ -77,6 +77,7 @@
 //! `Omega^d'`), which keeps every output finite; it never happens on the seed's helix.
 
 use nalgebra::{Matrix3, Vector3};
+use plant_physics::RigidBodyState;
 
 /// Physical parameters and gains.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,19 +121,6 @@ impl Params {
             thrust_limits: None,
         }
     }
-}
-
-/// Measured state (the plant's outputs).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
-    /// Position `b`, NED \[m\].
-    pub p: Vector3<f64>,
-    /// Velocity, NED \[m/s\].
-    pub v: Vector3<f64>,
-    /// Attitude `world_from_body`.
-    pub r: Matrix3<f64>,
-    /// Angular velocity, body frame \[rad/s\].
-    pub omega: Vector3<f64>,
 }
 
 /// Reference (the reference FMU's outputs).
@@ -195,7 +183,7 @@ pub fn ft_term(l: &Matrix3<f64>, e: &Vector3<f64>, p: f64) -> Vector3<f64> {
 
 /// `W` of the module docs (world frame) for thrust state `f`, with `a~`, `v~ + alpha b~`,
 /// `a~ + alpha v~` \[N\].
-fn w_world(k: &Params, x: &State, d: &Reference, f: f64) -> [Vector3<f64>; 5] {
+fn w_world(k: &Params, x: &RigidBodyState, d: &Reference, f: f64) -> [Vector3<f64>; 5] {
     let e3 = Vector3::z();
     let mg = k.m * k.g;
     let r3 = x.r.column(2).into_owned();
@@ -210,14 +198,14 @@ fn w_world(k: &Params, x: &State, d: &Reference, f: f64) -> [Vector3<f64>; 5] {
 }
 
 /// `f' = -alpha f + (R^T W) . e3` before any thrust limit \[N/s\].
-pub fn f_dot_raw(k: &Params, x: &State, d: &Reference, f: f64) -> f64 {
+pub fn f_dot_raw(k: &Params, x: &RigidBodyState, d: &Reference, f: f64) -> f64 {
     let w = w_world(k, x, d, f)[0];
     -k.alpha * f + x.r.column(2).dot(&w)
 }
 
 /// `f''` along the plant's motion (model acceleration, measured `Omega`, the reference's
 /// jerk and snap) when `f' = f'_raw`: `f'' = -alpha f' + (R e3)' . W + R e3 . W'` \[N/s^2\].
-pub fn f_ddot_raw(k: &Params, x: &State, d: &Reference, f: f64) -> f64 {
+pub fn f_ddot_raw(k: &Params, x: &RigidBodyState, d: &Reference, f: f64) -> f64 {
     let e3 = Vector3::z();
     let [w, e_a, _, sigma_dot, _] = w_world(k, x, d, f);
     let r3 = x.r.column(2).into_owned();
@@ -231,7 +219,7 @@ pub fn f_ddot_raw(k: &Params, x: &State, d: &Reference, f: f64) -> f64 {
 /// The thrust state after `dt` with the inputs held (zero-order hold): `f' = c - (alpha +
 /// zeta) f` is affine in `f` (`a~` contains `-f R e3/m`), so
 /// `f(dt) = f + f'(f) (1 - exp(-r dt)) / r`, `r = alpha + zeta`, exactly; then the clip.
-pub fn advance_thrust_held(k: &Params, x: &State, d: &Reference, f: f64, dt: f64) -> f64 {
+pub fn advance_thrust_held(k: &Params, x: &RigidBodyState, d: &Reference, f: f64, dt: f64) -> f64 {
     let rate = k.alpha + k.zeta;
     let e = -(-rate * dt).exp_m1();
     clip(k, f + f_dot_raw(k, x, d, f) * e / rate)
@@ -243,7 +231,7 @@ pub fn advance_thrust_held(k: &Params, x: &State, d: &Reference, f: f64, dt: f64
 /// reference's derivatives, the same information `Omega^d'` uses). The exact solution is
 /// `f(dt) = f + f' E / r + c_1 (dt - E / r) / r`, `E = 1 - exp(-r dt)`; then the clip. Its
 /// local error is `O(dt^3)` where the held-input update's is `O(dt^2)`.
-pub fn advance_thrust(k: &Params, x: &State, d: &Reference, f: f64, dt: f64) -> f64 {
+pub fn advance_thrust(k: &Params, x: &RigidBodyState, d: &Reference, f: f64, dt: f64) -> f64 {
     let rate = k.alpha + k.zeta;
     let e = -(-rate * dt).exp_m1();
     let fd = f_dot_raw(k, x, d, f);
@@ -259,7 +247,7 @@ fn clip(k: &Params, f: f64) -> f64 {
 }
 
 /// The complete law of the module docs for thrust state `f`.
-pub fn control(k: &Params, x: &State, d: &Reference, f: f64) -> Output {
+pub fn control(k: &Params, x: &RigidBodyState, d: &Reference, f: f64) -> Output {
     let e3 = Vector3::z();
     let m = k.m;
     let [w, e_a, sigma, sigma_dot, e_b] = w_world(k, x, d, f);
@@ -304,7 +292,7 @@ pub fn control(k: &Params, x: &State, d: &Reference, f: f64) -> Output {
 }
 
 /// The initial thrust state that minimises `|a~(0)|`: `f0 = m (g e3 - a_d) . R e3`.
-pub fn least_squares_thrust(k: &Params, x: &State, d: &Reference) -> f64 {
+pub fn least_squares_thrust(k: &Params, x: &RigidBodyState, d: &Reference) -> f64 {
     let e3 = Vector3::z();
     (e3 * (k.m * k.g) - d.x[2] * k.m).dot(&x.r.column(2))
 }

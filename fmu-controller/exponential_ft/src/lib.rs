@@ -24,35 +24,22 @@ pub mod law;
 mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
+use multirotor::signals::gains as checks;
 use nalgebra::{Matrix3, Vector3};
-use plant_physics::RotorFrame;
-use plant_physics::rotors::MAX_ROTORS;
+use plant_physics::linalg::mat3;
+use plant_physics::{RigidBodyState, RotorFrame};
 
 pub use vars::vr;
 
-/// Parameters derived at initialization (rebuilt from the store, never serialized).
+/// What the controller derives from its parameters: the law's parameters, the rotor frame of
+/// the inverse allocation and the bounds of the settling-time estimate.
 #[derive(Debug, Clone)]
-struct Config {
+pub struct Config {
     params: law::Params,
     frame: RotorFrame,
     /// `(lambda_min(L), lambda_max(J))` for the settling-time bound.
     l_min: f64,
     j_max: f64,
-}
-
-fn mat3(a: [[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_row_slice(&[
-        a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2], a[2][0], a[2][1], a[2][2],
-    ])
-}
-
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::from(a)
-}
-
-/// The rotor frame of the `frame`, `arm_length`, `k_f`, `k_m`, `rotor_*` parameters.
-fn rotor_frame(s: &Store) -> Result<RotorFrame, String> {
-    crate::vars::ROTORS.frame(s)
 }
 
 impl Config {
@@ -101,7 +88,7 @@ impl Config {
         };
         Ok(Config {
             params,
-            frame: rotor_frame(s)?,
+            frame: crate::vars::ROTORS.frame(s)?,
             l_min,
             j_max,
         })
@@ -119,11 +106,10 @@ impl Config {
 /// `t + h` and depart from the Jacobi run by 6e-4 m on the seed's helix.
 #[derive(Debug, Clone)]
 pub struct ExponentialFt {
-    cfg: Option<Config>,
     /// Thrust state \[N\].
     f: f64,
     /// The inputs of the last output evaluation, with its FMU time.
-    sample: Option<(f64, law::State, law::Reference)>,
+    sample: Option<(f64, RigidBodyState, law::Reference)>,
 }
 
 fn same_time(a: f64, b: f64) -> bool {
@@ -132,21 +118,14 @@ fn same_time(a: f64, b: f64) -> bool {
 
 impl ExponentialFt {
     /// The measured state from the inputs.
-    pub fn state(s: &Store) -> law::State {
-        use vr::*;
-        law::State {
-            p: v3(s.vec3(P)),
-            v: v3(s.vec3(V)),
-            r: mat3(s.mat3(R)),
-            omega: v3(s.vec3(OMEGA)),
-        }
+    pub fn state(s: &Store) -> RigidBodyState {
+        vars::STATE.read(s)
     }
 
     /// The reference from the inputs.
     pub fn reference(s: &Store) -> law::Reference {
-        use vr::*;
         law::Reference {
-            x: [P_D, V_D, A_D, J_D, S_D].map(|b| v3(s.vec3(b))),
+            x: vars::FLAT.read(s).x,
         }
     }
 
@@ -158,12 +137,7 @@ impl ExponentialFt {
     fn compute(cfg: &Config, f: f64, s: &mut Store) -> law::Output {
         use vr::*;
         let out = law::control(&cfg.params, &Self::state(s), &Self::reference(s), f);
-        s.real[F as usize] = f;
-        s.set_vec3(TAU, out.tau.into());
-        let w = cfg
-            .frame
-            .speeds_from_thrusts(&cfg.frame.thrusts_from_wrench(f, &out.tau));
-        s.real[W_CMD as usize..W_CMD as usize + MAX_ROTORS].copy_from_slice(&w);
+        vars::COMMAND.write(s, &cfg.frame, f, &out.tau);
         s.real[F_DOT as usize] = out.f_dot;
         s.set_vec3(E_B, out.e_b.into());
         s.real[E_B_NORM as usize] = out.e_b.norm();
@@ -197,6 +171,8 @@ impl Config {
 }
 
 impl Model for ExponentialFt {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "exponential_ft",
@@ -216,41 +192,38 @@ impl Model for ExponentialFt {
         vars::table()
     }
 
-    fn new(store: &Store) -> Self {
-        let cfg = Config::from_store(store).ok();
-        let f = match &cfg {
-            Some(c) => Self::initial_thrust(c, store),
-            None => store.real[vr::F0 as usize],
-        };
-        ExponentialFt { cfg, f, sample: None }
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
     }
 
-    fn initialize(&mut self, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let cfg = Config::from_store(s).map_err(ModelError::Error)?;
-        let mut f = Self::initial_thrust(&cfg, s);
+    fn new(store: &Store) -> Self {
+        // The thrust state of the start values; initialize derives f(0) (f0 or the least
+        // squares fit), load restores it.
+        ExponentialFt {
+            f: store.real[vr::F0 as usize],
+            sample: None,
+        }
+    }
+
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+        let mut f = Self::initial_thrust(cfg, s);
         if !f.is_finite() {
             return Err(ModelError::Error(format!("initial thrust f(0) = {f} N is not finite")));
         }
         if let Some((lo, hi)) = cfg.params.thrust_limits {
             f = f.clamp(lo, hi);
         }
-        let out = Self::compute(&cfg, f, s);
+        let out = Self::compute(cfg, f, s);
         let p = &cfg.params;
-        for (level, msg) in gains::findings(p.alpha, p.zeta, p.lambda, f, p.f_eps, cfg.settling(out.v_rot)) {
-            match level {
-                gains::Level::Warning => ctx.warn(&msg),
-                gains::Level::Info => ctx.info(&msg),
-            }
-        }
+        checks::log(
+            ctx,
+            gains::findings(p.alpha, p.zeta, p.lambda, f, p.f_eps, cfg.settling(out.v_rot)),
+        );
         self.f = f;
-        self.cfg = Some(cfg);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let Some(cfg) = &self.cfg else {
-            return Err(ModelError::Error("model used before initialization".into()));
-        };
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let (x, d) = match self.sample {
             Some((ts, x, d)) if same_time(ts, t) => (x, d),
             _ => (Self::state(s), Self::reference(s)),
@@ -263,18 +236,12 @@ impl Model for ExponentialFt {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::compute(cfg, self.f, s);
-            self.sample = Some((t, Self::state(s), Self::reference(s)));
-        }
-    }
-
-    fn parameters_changed(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        // Tunable gains: re-validate (positivity, p in (1, 2), L positive definite); the
-        // thrust state carries on.
-        self.cfg = Some(Config::from_store(s).map_err(ModelError::Error)?);
-        Ok(())
+    /// The tunable gains are re-validated by [`Model::configure`] (positivity, p in (1, 2), L
+    /// positive definite) and the thrust state carries on, so the default `parameters_changed`
+    /// is right.
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, t: f64) {
+        Self::compute(cfg, self.f, s);
+        self.sample = Some((t, Self::state(s), Self::reference(s)));
     }
 
     fn save(&self, w: &mut StateWriter) {
@@ -300,7 +267,7 @@ impl Model for ExponentialFt {
             }
             let mut m = [0.0; 9];
             r.f64s_into(&mut m)?;
-            let x = law::State {
+            let x = RigidBodyState {
                 p: Vector3::from(v[0]),
                 v: Vector3::from(v[1]),
                 r: Matrix3::from_row_slice(&m),

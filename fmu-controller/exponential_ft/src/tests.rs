@@ -4,8 +4,11 @@
 use super::*;
 use fmu_export::Logger;
 use fmu_export::local::{ClosedLoop, Local};
-use law::{Params, Reference, State, control};
+use law::{Params, Reference, control};
+use nalgebra::{Matrix3, Vector3};
 use plant_physics::FramePreset;
+use plant_physics::linalg::{rows, v3};
+use plant_physics::rotors::MAX_ROTORS;
 use plant_physics::so3;
 use reference::trajectory::{self, Flat};
 
@@ -30,8 +33,8 @@ fn fd8(plus: &[Vector3<f64>], minus: &[Vector3<f64>], h: f64) -> Vector3<f64> {
 }
 
 /// A generic off-reference state.
-fn generic_state(d: &Reference) -> State {
-    State {
+fn generic_state(d: &Reference) -> RigidBodyState {
+    RigidBodyState {
         p: d.x[0] + Vector3::new(0.1, -0.2, 0.3),
         v: d.x[1] + Vector3::new(-0.3, 0.5, 0.2),
         r: so3::exp(&Vector3::new(0.3, -0.4, 1.1)),
@@ -78,7 +81,7 @@ fn close(a: Vector3<f64>, b: Vector3<f64>, tol: f64, what: &str) {
 fn hover_gives_exactly_m_g_and_zero_torque() {
     let k = Params::seed001();
     let p = Vector3::new(1.0, -2.0, -3.0);
-    let x = State {
+    let x = RigidBodyState {
         p,
         v: Vector3::zeros(),
         r: Matrix3::identity(),
@@ -119,7 +122,7 @@ fn on_the_helix_the_law_is_the_flatness_feedforward() {
         for psi in [0.0, 0.7, -2.0] {
             let (f, f_dot, r, omega, omega_dot) = flat_state(&k, &d, psi);
             // Omega^d does not depend on Omega: with Omega = Omega^d the error is exactly 0
-            let mut x = State {
+            let mut x = RigidBodyState {
                 p: d.x[0],
                 v: d.x[1],
                 r,
@@ -193,12 +196,12 @@ fn the_thrust_rate_and_omega_d_close_the_linear_error_dynamics() {
 /// The plant's kinematics from `(x0, f0)` at `t0` with constant `Omega = x0.omega` and
 /// `f' = f'(law)`, integrated finely by RK4 over `target` seconds (either sign):
 /// `p' = v`, `v' = g e3 - (f/m) R e3`, `R(s) = R0 exp(s Omega)`, reference `helix(t0 + s)`.
-fn flow(k: &Params, x0: &State, f0: f64, t0: f64, target: f64) -> (State, f64) {
+fn flow(k: &Params, x0: &RigidBodyState, f0: f64, t0: f64, target: f64) -> (RigidBodyState, f64) {
     let e3 = Vector3::z();
     let omega = x0.omega;
     let deriv = |s: f64, p: Vector3<f64>, v: Vector3<f64>, f: f64| {
         let r = x0.r * so3::exp(&(omega * s));
-        let x = State { p, v, r, omega };
+        let x = RigidBodyState { p, v, r, omega };
         let fd = law::f_dot_raw(k, &x, &helix(t0 + s), f);
         (v, e3 * k.g - r.column(2) * (f / k.m), fd)
     };
@@ -225,7 +228,7 @@ fn flow(k: &Params, x0: &State, f0: f64, t0: f64, target: f64) -> (State, f64) {
         v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (dt / 6.0);
         f += (k1.2 + k2.2 * 2.0 + k3.2 * 2.0 + k4.2) * (dt / 6.0);
     }
-    let x = State {
+    let x = RigidBodyState {
         p,
         v,
         r: x0.r * so3::exp(&(omega * target)),
@@ -358,7 +361,7 @@ fn mirrored_inputs_give_mirrored_outputs() {
     let k = Params::seed001();
     let d = helix(0.7);
     let x = generic_state(&d);
-    let xm = State {
+    let xm = RigidBodyState {
         p: s * x.p,
         v: s * x.v,
         r: s * x.r * s,
@@ -378,7 +381,7 @@ fn mirrored_inputs_give_mirrored_outputs() {
     assert!((law::advance_thrust(&k, &x, &d, f, 0.01) - law::advance_thrust(&k, &xm, &dm, f, 0.01)).abs() < 1e-12);
     assert!(a.tau.norm() > 0.5, "a non-trivial case");
     // and a symmetric situation gives a symmetric command: hover mirrored onto itself
-    let hx = State {
+    let hx = RigidBodyState {
         p: Vector3::new(0.2, 0.0, -1.0),
         v: Vector3::new(0.1, 0.0, 0.0),
         r: so3::rotation_about_axis(&Vector3::y(), 0.2),
@@ -416,10 +419,6 @@ fn set_generic_inputs(s: &mut Store) {
     s.set_vec3(vr::OMEGA, [0.5, -0.4, 2.0]);
 }
 
-fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
-
 #[test]
 fn declared_feedthrough_covers_every_dependency() {
     let mut c = Local::<ExponentialFt>::new(set_generic_inputs).unwrap();
@@ -440,7 +439,7 @@ fn w_cmd_realises_thrust_and_torque_through_the_allocation() {
         let mut c = Local::<ExponentialFt>::new(|s| s.integer[vr::FRAME as usize] = frame).unwrap();
         c.store.set_vec3(vr::P, [0.02, -0.01, 0.01]);
         c.store.set_vec3(vr::OMEGA, [0.01, 0.02, -0.01]);
-        c.model.outputs(&mut c.store, 0.0);
+        c.refresh();
         let preset = [FramePreset::QuadPlus, FramePreset::QuadX, FramePreset::Hexa][frame as usize];
         let rf = RotorFrame::iris(preset);
         let mut w = [0.0; MAX_ROTORS];
@@ -627,7 +626,7 @@ fn run_seed001(h: f64) -> Run {
         "{:?}",
         l.ctrl.logger.recent
     );
-    let cfg = l.ctrl.model.cfg.clone().unwrap();
+    let cfg = l.ctrl.cfg.clone();
     let k = cfg.params;
     let v0 = l.ctrl.get("V_rot");
     let settle = cfg.settling(v0);

@@ -4,8 +4,15 @@
 //! `reference` FMUs, output names equal the `multirotor` inputs.
 
 use fmu_export::{Variable, vector};
-use multirotor::signals::{BODY, FlatVrs, LawBodyVrs, StateVrs, matrix_names, names};
+use multirotor::signals::{BODY, CommandVrs, FlatVrs, LawBodyVrs, StateVrs, matrix_names, names};
 use plant_physics::rotors::MAX_ROTORS;
+
+/// The measured state (the plant's outputs).
+pub const STATE: StateVrs = StateVrs::new(vr::P, vr::V, vr::R, vr::OMEGA);
+/// The reference's flat outputs, to snap.
+pub const FLAT: FlatVrs = FlatVrs::new(vr::P_D, vr::V_D, vr::A_D).with_jerk_snap(vr::J_D, vr::S_D);
+/// The commands to the plant.
+pub const COMMAND: CommandVrs = CommandVrs::new(vr::F, vr::TAU, vr::W_CMD);
 
 /// The rotor-frame parameter block, shared by the plant and the controllers that command its
 /// rotors ([`multirotor::rotor_params`]).
@@ -89,10 +96,9 @@ fmu_export::variables! {
         ROTORS.variables();
 
     // inputs: the plant's outputs
-    use [P = 100, V = 103, R = 106, OMEGA = 115] StateVrs::new(P, V, R, OMEGA).inputs();
+    use [P = 100, V = 103, R = 106, OMEGA = 115] STATE.inputs();
     // inputs: the reference's outputs
-    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130]
-        FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs();
+    use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130] FLAT.inputs();
 
     // outputs, with their exact direct feedthrough
     F = 200: output Real "f",
