@@ -25,9 +25,11 @@ use law::{Extra, Out, Params, X};
 
 pub use vars::vr;
 
-/// Parameters (rebuilt from the store, never serialized).
+/// What the controller derives from its parameters (rebuilt from the store, never
+/// serialized): the law's parameters, the gain check's acceleration bound, the substep and
+/// the true disturbances of the Lyapunov diagnostic.
 #[derive(Debug, Clone)]
-struct Cfg {
+pub struct Config {
     p: Params,
     accel_bound: f64,
     h_max: f64,
@@ -49,7 +51,7 @@ fn pos3(s: &Store, vr: u32, name: &str) -> Result<[f64; 3], String> {
     }
 }
 
-impl Cfg {
+impl Config {
     fn from_store(s: &Store) -> Result<Self, String> {
         use vr::*;
         let r = |vr: u32| s.real[vr as usize];
@@ -115,7 +117,7 @@ impl Cfg {
         if !lt(0.0, h_max) {
             return Err(format!("parameter h_max = {h_max} must be positive"));
         }
-        Ok(Cfg {
+        Ok(Config {
             p,
             accel_bound: r(ACCEL_BOUND),
             h_max,
@@ -169,7 +171,6 @@ impl St {
 /// The controller.
 #[derive(Debug, Clone)]
 pub struct HybridAdaptive {
-    cfg: Option<Cfg>,
     st: St,
     warned_accel: bool,
 }
@@ -198,6 +199,7 @@ impl HybridAdaptive {
     /// The law at the inputs in `s` and state `st` (z lifted against `st.z`).
     pub fn eval(p: &Params, st: &St, s: &Store, need_mu: bool) -> Eval {
         use vr::*;
+        let [psi, psi_dot, psi_ddot] = vars::YAW.read(s);
         let mut x = X {
             pt: v::sub(&s.vec3(P), &s.vec3(P_D)),
             vt: v::sub(&s.vec3(V), &s.vec3(V_D)),
@@ -206,8 +208,8 @@ impl HybridAdaptive {
             bh: st.bh,
             a_d: s.vec3(A_D),
             j_d: s.vec3(J_D),
-            psi: s.real[PSI_D as usize],
-            psi_dot: s.real[PSI_D_DOT as usize],
+            psi,
+            psi_dot,
         };
         let (u, _, _) = law::force(p, &x);
         let rd = law::desired_rotation(&u, x.psi);
@@ -216,7 +218,7 @@ impl HybridAdaptive {
             omega: s.vec3(OMEGA),
             thh: st.thh,
             s_d: s.vec3(S_D),
-            psi_ddot: s.real[PSI_D_DDOT as usize],
+            psi_ddot,
         };
         let out = law::law(p, st.q, &x, &ex, need_mu);
         Eval { out, x, ex }
@@ -274,7 +276,7 @@ impl HybridAdaptive {
         self.st
     }
 
-    fn write(cfg: &Cfg, st: &St, s: &mut Store) {
+    fn write(cfg: &Config, st: &St, s: &mut Store) {
         use vr::*;
         let e = Self::eval(&cfg.p, st, s, true);
         let o = &e.out;
@@ -296,6 +298,8 @@ impl HybridAdaptive {
 }
 
 impl Model for HybridAdaptive {
+    type Config = Config;
+
     fn info() -> ModelInfo {
         ModelInfo {
             identifier: "hybrid_adaptive",
@@ -316,14 +320,15 @@ impl Model for HybridAdaptive {
         vars::table()
     }
 
+    fn configure(s: &Store, _ctx: &mut Ctx<'_>) -> Result<Config, ModelError> {
+        Config::from_store(s).map_err(ModelError::Error)
+    }
+
     fn new(store: &Store) -> Self {
-        let cfg = Cfg::from_store(store).ok();
-        let v = store.vec3(vr::B_HAT0);
         HybridAdaptive {
-            cfg,
             st: St {
                 zeta: [0.0; 3],
-                bh: v,
+                bh: store.vec3(vr::B_HAT0),
                 thh: store.vec3(vr::TH_HAT0),
                 z: [1.0, 0.0, 0.0, 0.0],
                 q: 1.0,
@@ -333,9 +338,10 @@ impl Model for HybridAdaptive {
         }
     }
 
-    fn initialize(&mut self, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
+    /// Checks the initial conditions (`q0`, the initial estimates in their boxes, a finite law)
+    /// and derives the initial controller state.
+    fn initialize(&mut self, cfg: &Config, s: &mut Store, _ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         use vr::*;
-        let cfg = Cfg::from_store(s).map_err(ModelError::Error)?;
         let q0 = s.integer[Q0 as usize];
         if q0 != 1 && q0 != -1 {
             return Err(ModelError::Error(format!("parameter q0 = {q0} must be -1 or 1")));
@@ -362,16 +368,12 @@ impl Model for HybridAdaptive {
         if !(e.out.f.is_finite() && e.out.mu.iter().all(|x| x.is_finite())) {
             return Err(ModelError::Error("the law is not finite at the initial inputs".into()));
         }
-        Self::write(&cfg, &st, s);
+        Self::write(cfg, &st, s);
         self.st = st;
-        self.cfg = Some(cfg);
         Ok(())
     }
 
-    fn step(&mut self, s: &mut Store, t: f64, dt: f64, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
-        let Some(cfg) = &self.cfg else {
-            return Err(ModelError::Error("model used before initialization".into()));
-        };
+    fn step(&mut self, cfg: &Config, s: &mut Store, t: f64, dt: f64, ctx: &mut Ctx<'_>) -> Result<(), ModelError> {
         let a3 = s.vec3(vr::A_D)[2];
         if a3 > cfg.accel_bound + 1e-9 && !self.warned_accel {
             self.warned_accel = true;
@@ -392,14 +394,12 @@ impl Model for HybridAdaptive {
         Ok(())
     }
 
-    fn outputs(&mut self, s: &mut Store, _t: f64) {
-        if let Some(cfg) = &self.cfg {
-            Self::write(cfg, &self.st, s);
-        }
+    fn outputs(&mut self, cfg: &Config, s: &mut Store, _t: f64) {
+        Self::write(cfg, &self.st, s);
     }
 
-    fn max_step(&self, _s: &Store) -> f64 {
-        self.cfg.as_ref().map_or(1e-3, |c| c.h_max)
+    fn max_step(&self, cfg: &Config, _s: &Store) -> f64 {
+        cfg.h_max
     }
 
     fn save(&self, w: &mut StateWriter) {

@@ -469,6 +469,6 @@ fn save_load_restores_the_controller_state() {
     assert_eq!(l.ctrl.model.state(), saved);
     l.ctrl.store = store;
     let f0 = l.ctrl.store.real[vr::F as usize];
-    l.ctrl.model.outputs(&mut l.ctrl.store, 0.5);
+    l.ctrl.model.outputs(&l.ctrl.cfg, &mut l.ctrl.store, 0.5);
     assert_eq!(l.ctrl.store.real[vr::F as usize], f0);
 }

@@ -6,6 +6,9 @@
 use crate::law::Params;
 use multirotor::signals::{FlatVrs, StateVrs, YawVrs};
 
+/// The reference's yaw.
+pub const YAW: YawVrs = YawVrs::new(vr::PSI_D, vr::PSI_D_DOT, vr::PSI_D_DDOT);
+
 /// Every input: the law is direct feedthrough, each output but the states depends on all.
 const ALL: &[&str] = &[
     "p",
@@ -72,7 +75,7 @@ fmu_export::variables! {
     use [P = 100, V = 103, R = 106, OMEGA = 115] StateVrs::new(P, V, R, OMEGA).inputs();
     use [P_D = 118, V_D = 121, A_D = 124, J_D = 127, S_D = 130]
         FlatVrs::new(P_D, V_D, A_D).with_jerk_snap(J_D, S_D).inputs();
-    use [PSI_D = 133, PSI_D_DOT = 134, PSI_D_DDOT = 135] YawVrs::new(PSI_D, PSI_D_DOT, PSI_D_DDOT).inputs();
+    use [PSI_D = 133, PSI_D_DOT = 134, PSI_D_DDOT = 135] YAW.inputs();
 
     F = 200: output Real "f", "Thrust f = |u| along -body z (eq. 32)", unit "N", feeds ALL;
     TAU = 201: output Real "tau"[3], "Torque mu (eq. 32), body frame FRD, {body}", unit "N.m", feeds ALL;
