@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Times fmpy's FMU2Slave driving the multirotor FMU, the way the criterion bench
-`cargo bench -p multirotor --bench do_step` drives the C API directly:
+`cargo bench -p multirotor --features bench --bench do_step` drives the C API directly:
 
 - doStep only: a hovering vehicle (f = m g), fmi2DoStep(t, 1 ms) per step;
 - set + doStep + get: setReal of f and tau, doStep, getReal of 18 outputs
