@@ -27,6 +27,9 @@
 //!
 //! ## Modules
 //!
+//! * [`arm`]: a multirotor carrying a serial arm of 1 to 3 revolute joints: kinematics,
+//!   Jacobians, RNEA mass matrix and bias, forward dynamics, arm reaction wrench, energy,
+//!   momenta and an RK4 step on SO(3) (seed 004's UAM model).
 //! * [`linalg`]: `mat3`, `v3`, `rows`: the store's row-major arrays to nalgebra and back.
 //! * [`so3`]: `hat`/`vee`, `exp`/`log`, `dexp`/`dexp_inv`, quaternion and Euler conversions,
 //!   orthonormality checks and re-orthonormalisation.
@@ -43,6 +46,7 @@
 //!   `K(m)` (test support for the intermediate-axis flip, public for reuse).
 #![forbid(unsafe_code)]
 
+pub mod arm;
 pub mod elliptic;
 pub mod ground_effect;
 pub mod linalg;
