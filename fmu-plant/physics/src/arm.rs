@@ -117,10 +117,6 @@ pub type VecNu = SVector<f64, NU>;
 /// A quasi-velocity-sized square matrix (padded with zeros past `6 + n`).
 pub type MatNu = SMatrix<f64, NU, NU>;
 
-fn e3() -> Vector3<f64> {
-    Vector3::new(0.0, 0.0, 1.0)
-}
-
 /// One revolute joint and the link it moves.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joint {
@@ -314,26 +310,156 @@ impl Kinematics {
     }
 }
 
+/// Plain `[f64; 3]` arithmetic for the hot path: nalgebra's generic code is ~100x slower in the
+/// unoptimised (debug/test) builds this project runs its tests in, and these are the same
+/// operations, so results agree with nalgebra to round-off.
+mod sa {
+    use nalgebra::{Matrix3, Vector3};
+
+    pub type V = [f64; 3];
+    /// Row-major 3x3.
+    pub type M = [[f64; 3]; 3];
+    pub const Z: V = [0.0; 3];
+
+    #[inline]
+    pub fn add(a: V, b: V) -> V {
+        [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+    }
+    #[inline]
+    pub fn sub(a: V, b: V) -> V {
+        [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+    }
+    #[inline]
+    pub fn scl(a: V, s: f64) -> V {
+        [a[0] * s, a[1] * s, a[2] * s]
+    }
+    #[inline]
+    pub fn cross(a: V, b: V) -> V {
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    }
+    #[inline]
+    pub fn dot(a: V, b: V) -> f64 {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
+    /// `m v`.
+    #[inline]
+    pub fn mv(m: &M, v: V) -> V {
+        [dot(m[0], v), dot(m[1], v), dot(m[2], v)]
+    }
+    /// `m^T v`.
+    #[inline]
+    pub fn mtv(m: &M, v: V) -> V {
+        [
+            m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
+            m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
+            m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2],
+        ]
+    }
+    /// `a b`.
+    #[inline]
+    pub fn mm(a: &M, b: &M) -> M {
+        let mut c = [[0.0; 3]; 3];
+        for (i, row) in c.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+            }
+        }
+        c
+    }
+    /// `r i r^T`.
+    #[inline]
+    pub fn congr(r: &M, i: &M) -> M {
+        let ri = mm(r, i);
+        let mut c = [[0.0; 3]; 3];
+        for (a, row) in c.iter_mut().enumerate() {
+            for (b, x) in row.iter_mut().enumerate() {
+                *x = dot(ri[a], r[b]);
+            }
+        }
+        c
+    }
+    pub fn v(x: &Vector3<f64>) -> V {
+        [x[0], x[1], x[2]]
+    }
+    pub fn nv(a: V) -> Vector3<f64> {
+        Vector3::new(a[0], a[1], a[2])
+    }
+    /// Rotation by `angle` about the unit `axis` (Rodrigues, `I + sin K + (1 - cos) K^2`).
+    pub fn rot_axis(axis: V, angle: f64) -> M {
+        let (s, c) = angle.sin_cos();
+        let t = 1.0 - c;
+        let [x, y, z] = axis;
+        [
+            [c + t * x * x, t * x * y - s * z, t * x * z + s * y],
+            [t * x * y + s * z, c + t * y * y, t * y * z - s * x],
+            [t * x * z - s * y, t * y * z + s * x, c + t * z * z],
+        ]
+    }
+    pub fn m(x: &Matrix3<f64>) -> M {
+        crate::linalg::rows(x)
+    }
+    pub fn nm(a: &M) -> Matrix3<f64> {
+        crate::linalg::mat3(*a)
+    }
+}
+
+use sa::{V, Z, add, cross, dot, mtv, mv, scl, sub};
+
+/// Link geometry in world axes, positions relative to `p` (one per state; shared by all RNEA
+/// passes of a forward-dynamics call).
+#[derive(Clone, Copy, Debug)]
+struct Geom {
+    /// `R` (row-major).
+    r: sa::M,
+    /// Joint origins `O_i = R o_i`.
+    o: [V; MAX_JOINTS],
+    /// Joint axes `Z_i = R z_i`.
+    z: [V; MAX_JOINTS],
+    /// Link CoMs `C_i = R x_i`.
+    c: [V; MAX_JOINTS],
+    /// Link inertias in world axes `(R R_i) I_i (R R_i)^T`.
+    iw: [sa::M; MAX_JOINTS],
+    /// Body inertia in world axes `R J_b R^T`.
+    jw: sa::M,
+    /// End-effector point `R x_e`.
+    ee: V,
+    /// Link-n axes in world axes `R R_n`.
+    ee_rot: sa::M,
+}
+
 /// Forces of one RNEA pass.
 #[derive(Clone, Copy, Debug)]
 struct Rnea {
     /// Generalised forces `(F world, tau body, tau_q)`, padded.
-    u: VecNu,
+    u: [f64; NU],
     /// Force on link 1 from the body, world \[N\].
-    f1: Vector3<f64>,
+    f1: V,
     /// Moment on link 1 from the body about joint 1's origin, world \[N m\].
-    n1: Vector3<f64>,
-    /// Joint-1 origin relative to `p`, world \[m\].
-    o1: Vector3<f64>,
+    n1: V,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LinkS {
+    axis: V,
+    offset: V,
+    mass: f64,
+    com: V,
+    inertia: sa::M,
 }
 
 /// A multirotor with a serial arm (validated at construction).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Uam {
     body: RigidBody,
+    body_inertia: sa::M,
     n: usize,
     joints: [Joint; MAX_JOINTS],
+    links: [LinkS; MAX_JOINTS],
     ee_offset: Vector3<f64>,
+}
+
+fn vec_nu(x: &[f64; NU]) -> VecNu {
+    VecNu::from_column_slice(x)
 }
 
 impl Uam {
@@ -349,10 +475,19 @@ impl Uam {
                 ..*j
             };
         }
+        let links = joints.map(|j| LinkS {
+            axis: sa::v(&j.axis),
+            offset: sa::v(&j.offset),
+            mass: j.mass,
+            com: sa::v(&j.com),
+            inertia: sa::m(&j.inertia),
+        });
         Ok(Self {
             body,
+            body_inertia: sa::m(body.inertia()),
             n: arm.joints.len(),
             joints,
+            links,
             ee_offset: arm.ee_offset,
         })
     }
@@ -407,10 +542,41 @@ impl Uam {
         k
     }
 
+    /// The same kinematics as [`Uam::kinematics`], directly in world axes (relative to `p`).
+    fn geom(&self, r: &Matrix3<f64>, q: &Vector3<f64>) -> Geom {
+        let rr = sa::m(r);
+        let mut g = Geom {
+            r: rr,
+            o: [Z; MAX_JOINTS],
+            z: [Z; MAX_JOINTS],
+            c: [Z; MAX_JOINTS],
+            iw: [[Z; 3]; MAX_JOINTS],
+            jw: sa::congr(&rr, &self.body_inertia),
+            ee: Z,
+            ee_rot: rr,
+        };
+        let mut r_prev = rr;
+        let mut o_prev = Z;
+        for i in 0..self.n {
+            let l = &self.links[i];
+            let o = add(o_prev, mv(&r_prev, l.offset));
+            g.z[i] = mv(&r_prev, l.axis);
+            let ri = sa::mm(&r_prev, &sa::rot_axis(l.axis, q[i]));
+            g.o[i] = o;
+            g.c[i] = add(o, mv(&ri, l.com));
+            g.iw[i] = sa::congr(&ri, &l.inertia);
+            r_prev = ri;
+            o_prev = o;
+        }
+        g.ee = add(o_prev, mv(&r_prev, sa::v(&self.ee_offset)));
+        g.ee_rot = r_prev;
+        g
+    }
+
     /// World pose of the end effector: (position \[m\], `world_from_ee` rotation).
     pub fn ee_pose(&self, s: &UamState) -> (Vector3<f64>, Matrix3<f64>) {
-        let k = self.kinematics(&s.q);
-        (s.base.p + s.base.r * k.ee_pos, s.base.r * k.ee_rot)
+        let g = self.geom(&s.base.r, &s.q);
+        (s.base.p + sa::nv(g.ee), sa::nm(&g.ee_rot))
     }
 
     /// World Jacobian of the end effector: `(v_e, omega_e)` (world \[m/s\], \[rad/s\]) `= J_e nu`,
@@ -427,97 +593,85 @@ impl Uam {
         j
     }
 
-    /// The RNEA pass of the module docs: generalised forces for velocities `(omega, qd)` (the
-    /// linear velocity does not enter), accelerations `acc` and gravity `g`.
-    #[allow(clippy::too_many_arguments)]
-    fn rnea(
-        &self,
-        r: &Matrix3<f64>,
-        k: &Kinematics,
-        omega: &Vector3<f64>,
-        qd: &Vector3<f64>,
-        acc: &VecNu,
-        g: f64,
-    ) -> Rnea {
+    /// The RNEA pass of the module docs: generalised forces for body rate `omega` (body axes),
+    /// joint rates `qd` (the linear velocity does not enter), accelerations `acc` (padded
+    /// `(a, omega', q'')`) and gravity `grav`.
+    fn rnea(&self, g: &Geom, omega: V, qd: V, acc: &[f64; NU], grav: f64) -> Rnea {
         let n = self.n;
-        let a = acc.fixed_rows::<3>(0).into_owned();
-        let wd = acc.fixed_rows::<3>(3).into_owned();
-        let w0 = r * omega;
-        let al0 = r * wd;
-        let a0 = a - e3() * g;
+        let w0 = mv(&g.r, omega);
+        let al0 = mv(&g.r, [acc[3], acc[4], acc[5]]);
+        let a0 = [acc[0], acc[1], acc[2] - grav];
 
-        // Forward pass.
-        let mut w = [Vector3::zeros(); MAX_JOINTS];
-        let mut al = [Vector3::zeros(); MAX_JOINTS];
-        let mut fc = [Vector3::zeros(); MAX_JOINTS];
-        let mut nc = [Vector3::zeros(); MAX_JOINTS];
-        let mut ow = [Vector3::zeros(); MAX_JOINTS];
-        let mut zw = [Vector3::zeros(); MAX_JOINTS];
-        let mut rc = [Vector3::zeros(); MAX_JOINTS];
-        let (mut wp, mut alp, mut ap, mut op) = (w0, al0, a0, Vector3::zeros());
+        // Forward pass: link CoM force m A_c and moment about the CoM.
+        let mut fc = [Z; MAX_JOINTS];
+        let mut nc = [Z; MAX_JOINTS];
+        let mut rc = [Z; MAX_JOINTS];
+        let (mut wp, mut alp, mut ap, mut op) = (w0, al0, a0, Z);
         for i in 0..n {
-            let jt = &self.joints[i];
-            let o = r * k.origin[i];
-            let z = r * k.axis[i];
-            let d = o - op;
-            let ao = ap + alp.cross(&d) + wp.cross(&wp.cross(&d));
-            let wi = wp + z * qd[i];
-            let ali = alp + z * acc[6 + i] + wp.cross(&z) * qd[i];
-            let rci = r * k.com[i] - o;
-            let aci = ao + ali.cross(&rci) + wi.cross(&wi.cross(&rci));
-            let rw = r * k.rot[i];
-            let iw = rw * jt.inertia * rw.transpose();
-            fc[i] = aci * jt.mass;
-            nc[i] = iw * ali + wi.cross(&(iw * wi));
-            w[i] = wi;
-            al[i] = ali;
-            ow[i] = o;
-            zw[i] = z;
-            rc[i] = rci;
+            let l = &self.links[i];
+            let (o, z) = (g.o[i], g.z[i]);
+            let d = sub(o, op);
+            let ao = add(ap, add(cross(alp, d), cross(wp, cross(wp, d))));
+            let wi = add(wp, scl(z, qd[i]));
+            let ali = add(alp, add(scl(z, acc[6 + i]), scl(cross(wp, z), qd[i])));
+            let r = sub(g.c[i], o);
+            let aci = add(ao, add(cross(ali, r), cross(wi, cross(wi, r))));
+            fc[i] = scl(aci, l.mass);
+            nc[i] = add(mv(&g.iw[i], ali), cross(wi, mv(&g.iw[i], wi)));
+            rc[i] = r;
             (wp, alp, ap, op) = (wi, ali, ao, o);
         }
 
-        // Backward pass.
-        let mut u = VecNu::zeros();
-        let (mut f_next, mut n_next, mut o_next) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+        // Backward pass: force and moment (about O_i) on link i from its parent.
+        let mut u = [0.0; NU];
+        let (mut f_next, mut n_next) = (Z, Z);
         for i in (0..n).rev() {
-            let lever = if i + 1 < n { o_next - ow[i] } else { Vector3::zeros() };
-            let ni = nc[i] + rc[i].cross(&fc[i]) + n_next + lever.cross(&f_next);
-            let fi = fc[i] + f_next;
-            u[6 + i] = zw[i].dot(&ni);
-            (f_next, n_next, o_next) = (fi, ni, ow[i]);
+            let lever = if i + 1 < n { sub(g.o[i + 1], g.o[i]) } else { Z };
+            let ni = add(add(nc[i], cross(rc[i], fc[i])), add(n_next, cross(lever, f_next)));
+            f_next = add(fc[i], f_next);
+            n_next = ni;
+            u[6 + i] = dot(g.z[i], ni);
         }
-        let (f1, n1, o1) = (f_next, n_next, o_next);
-        let jw = r * self.body.inertia() * r.transpose();
-        let f = a0 * self.body.mass() + f1;
-        let tau = r.transpose() * (jw * al0 + w0.cross(&(jw * w0)) + n1 + o1.cross(&f1));
-        u.fixed_rows_mut::<3>(0).copy_from(&f);
-        u.fixed_rows_mut::<3>(3).copy_from(&tau);
-        Rnea { u, f1, n1, o1 }
+        let (f1, n1) = (f_next, n_next);
+        let o1 = if n > 0 { g.o[0] } else { Z };
+        let f = add(scl(a0, self.body.mass()), f1);
+        let nb = add(
+            add(mv(&g.jw, al0), cross(w0, mv(&g.jw, w0))),
+            add(n1, cross(o1, f1)),
+        );
+        let tau = mtv(&g.r, nb);
+        u[..3].copy_from_slice(&f);
+        u[3..6].copy_from_slice(&tau);
+        Rnea { u, f1, n1 }
+    }
+
+    fn mass_matrix_geom(&self, g: &Geom) -> [[f64; NU]; NU] {
+        let mut m = [[0.0; NU]; NU];
+        for c in 0..6 + self.n {
+            let mut e = [0.0; NU];
+            e[c] = 1.0;
+            let col = self.rnea(g, Z, Z, &e, 0.0).u;
+            for (row, x) in m.iter_mut().zip(col) {
+                row[c] = x;
+            }
+        }
+        m
     }
 
     /// Inverse dynamics: the generalised forces `M nu' + h` \[N, N m, N m\] (padded) that give the
     /// accelerations `acc` in state `s` under gravity `g` \[m/s^2\] (no end-effector wrench).
     pub fn inverse_dynamics(&self, s: &UamState, acc: &UamAccel, g: f64) -> VecNu {
-        let k = self.kinematics(&s.q);
-        self.rnea(&s.base.r, &k, &s.base.omega, &s.qd, &acc.to_vec(), g).u
+        let geo = self.geom(&s.base.r, &s.q);
+        let mut a = [0.0; NU];
+        a.copy_from_slice(acc.to_vec().as_slice());
+        vec_nu(&self.rnea(&geo, sa::v(&s.base.omega), sa::v(&s.qd), &a, g).u)
     }
 
     /// Mass matrix `M(R, q)`, padded 9 x 9 (rows and columns past `6 + n` zero), by the
     /// unit-vector method: column `k` is the RNEA at zero velocity, zero gravity, `nu' = e_k`.
     pub fn mass_matrix_padded(&self, r: &Matrix3<f64>, q: &Vector3<f64>) -> MatNu {
-        self.mass_matrix_kin(r, &self.kinematics(q))
-    }
-
-    fn mass_matrix_kin(&self, r: &Matrix3<f64>, k: &Kinematics) -> MatNu {
-        let z = Vector3::zeros();
-        let mut m = MatNu::zeros();
-        for c in 0..6 + self.n {
-            let mut e = VecNu::zeros();
-            e[c] = 1.0;
-            m.set_column(c, &self.rnea(r, k, &z, &z, &e, 0.0).u);
-        }
-        m
+        let m = self.mass_matrix_geom(&self.geom(r, q));
+        MatNu::from_fn(|i, j| m[i][j])
     }
 
     /// Mass matrix `M(R, q)`, `(6+n)` square \[kg, kg m, kg m^2\] (allocates; for analysis).
@@ -528,48 +682,59 @@ impl Uam {
 
     /// Bias `h(R, q, nu)` = Coriolis/centrifugal + gravity forces, padded: RNEA with `nu' = 0`.
     pub fn bias(&self, s: &UamState, g: f64) -> VecNu {
-        let k = self.kinematics(&s.q);
-        self.rnea(&s.base.r, &k, &s.base.omega, &s.qd, &VecNu::zeros(), g).u
+        let geo = self.geom(&s.base.r, &s.q);
+        vec_nu(&self.rnea(&geo, sa::v(&s.base.omega), sa::v(&s.qd), &[0.0; NU], g).u)
     }
 
-    /// Generalised forces of the inputs: `u + J_e^T w_e` (padded).
+    /// Generalised forces of the inputs `u + J_e^T w_e` (padded), computed directly: the
+    /// end-effector force `f_e` and moment `m_e` add `f_e` to the world force,
+    /// `R^T (R x_e x f_e + m_e)` to the body torque and `(Z_i x (X_e - O_i)) . f_e + Z_i . m_e` to
+    /// joint `i` (world vectors relative to `p`).
     pub fn generalized_input(&self, s: &UamState, u: &UamInput) -> VecNu {
-        let mut x = VecNu::zeros();
-        x.fixed_rows_mut::<3>(0).copy_from(&u.force_world);
-        x.fixed_rows_mut::<3>(3).copy_from(&u.torque_body);
+        vec_nu(&self.generalized_input_geom(&self.geom(&s.base.r, &s.q), u))
+    }
+
+    fn generalized_input_geom(&self, g: &Geom, u: &UamInput) -> [f64; NU] {
+        let (fe, me) = (sa::v(&u.ee_force_world), sa::v(&u.ee_moment_world));
+        let mut x = [0.0; NU];
+        x[..3].copy_from_slice(&add(sa::v(&u.force_world), fe));
+        x[3..6].copy_from_slice(&add(sa::v(&u.torque_body), mtv(&g.r, add(cross(g.ee, fe), me))));
         for i in 0..self.n {
-            x[6 + i] = u.joint_torque[i];
+            x[6 + i] = u.joint_torque[i] + dot(cross(g.z[i], sub(g.ee, g.o[i])), fe) + dot(g.z[i], me);
         }
-        let mut we = SVector::<f64, 6>::zeros();
-        we.fixed_rows_mut::<3>(0).copy_from(&u.ee_force_world);
-        we.fixed_rows_mut::<3>(3).copy_from(&u.ee_moment_world);
-        x + self.ee_jacobian_world(&s.base.r, &s.q).transpose() * we
+        x
     }
 
     /// Forward dynamics `nu' = M^-1 (u + J_e^T w_e - h)` under gravity `g` \[m/s^2\] along `+e3`
-    /// (NED down). Indeterminate massless joints get `q'' = 0` (module docs).
+    /// (NED down), by Cholesky. Indeterminate massless joints get `q'' = 0` (module docs).
     pub fn forward_dynamics(&self, s: &UamState, u: &UamInput, g: f64) -> UamAccel {
-        let k = self.kinematics(&s.q);
-        let r = &s.base.r;
-        let m = self.mass_matrix_kin(r, &k);
-        let h = self.rnea(r, &k, &s.base.omega, &s.qd, &VecNu::zeros(), g).u;
-        let mut rhs = self.generalized_input(s, u) - h;
-        let mut m = (m + m.transpose()) * 0.5;
+        let geo = self.geom(&s.base.r, &s.q);
+        let mut m = self.mass_matrix_geom(&geo);
+        let h = self.rnea(&geo, sa::v(&s.base.omega), sa::v(&s.qd), &[0.0; NU], g).u;
+        let mut rhs = self.generalized_input_geom(&geo, u);
+        for (x, hx) in rhs.iter_mut().zip(h) {
+            *x -= hx;
+        }
         for c in 6..NU {
-            if c >= 6 + self.n || m[(c, c)] <= 0.0 {
-                m.row_mut(c).fill(0.0);
-                m.column_mut(c).fill(0.0);
-                m[(c, c)] = 1.0;
+            if c >= 6 + self.n || m[c][c] <= 0.0 {
+                for k in 0..NU {
+                    m[c][k] = 0.0;
+                    m[k][c] = 0.0;
+                }
+                m[c][c] = 1.0;
                 rhs[c] = 0.0;
             }
         }
-        let acc = match m.cholesky() {
-            Some(ch) => ch.solve(&rhs),
-            // Not PD (cannot happen for validated parameters with m_b > 0 and J_b PD, except
-            // for a nearly-massless distal chain at round-off): fall back to LU.
-            None => m.lu().solve(&rhs).unwrap_or_else(VecNu::zeros),
+        let x = match cholesky_solve(&m, &rhs) {
+            Some(x) => vec_nu(&x),
+            // Not PD (cannot happen for validated parameters with m_b > 0 and J_b PD, except for
+            // a nearly-massless distal chain at round-off): LU on the symmetric part.
+            None => {
+                let mm = MatNu::from_fn(|i, j| 0.5 * (m[i][j] + m[j][i]));
+                mm.lu().solve(&vec_nu(&rhs)).unwrap_or_else(VecNu::zeros)
+            }
         };
-        UamAccel::from_vec(&acc)
+        UamAccel::from_vec(&x)
     }
 
     /// The wrench the arm exerts on the body, given the state and the accelerations `acc`
@@ -579,38 +744,49 @@ impl Uam {
     /// With it the body alone obeys [`RigidBody`]'s equations:
     /// `m_b a = F + m_b g e3 + force`, `J_b omega' + omega x J_b omega = tau + torque`.
     pub fn reaction_wrench(&self, s: &UamState, acc: &UamAccel, g: f64, ee: &UamInput) -> Wrench {
-        let k = self.kinematics(&s.q);
-        let r = &s.base.r;
-        let rn = self.rnea(r, &k, &s.base.omega, &s.qd, &acc.to_vec(), g);
-        // External end-effector wrench carried through the chain to joint 1.
-        let x_e = r * k.ee_pos;
-        let f_e = ee.ee_force_world;
-        let n_e = ee.ee_moment_world + (x_e - rn.o1).cross(&f_e);
-        let f1 = rn.f1 - f_e;
-        let n1 = rn.n1 - n_e;
+        let geo = self.geom(&s.base.r, &s.q);
+        let mut a = [0.0; NU];
+        a.copy_from_slice(acc.to_vec().as_slice());
+        let rn = self.rnea(&geo, sa::v(&s.base.omega), sa::v(&s.qd), &a, g);
+        // The end-effector wrench carried through the chain to joint 1.
+        let o1 = geo.o[0];
+        let fe = sa::v(&ee.ee_force_world);
+        let ne = add(sa::v(&ee.ee_moment_world), cross(sub(geo.ee, o1), fe));
+        let f1 = sub(rn.f1, fe);
+        let n1 = sub(rn.n1, ne);
         Wrench {
-            force_world: -f1,
-            torque_body: r.transpose() * (-n1 - rn.o1.cross(&f1)),
+            force_world: -sa::nv(f1),
+            torque_body: -sa::nv(mtv(&geo.r, add(n1, cross(o1, f1)))),
         }
     }
 
-    /// World velocity of the CoM of link `i` and its angular velocity in link axes.
-    fn link_velocities(&self, s: &UamState, k: &Kinematics, i: usize) -> (Vector3<f64>, Vector3<f64>) {
-        let (jp, jo) = k.com_jacobian(i);
-        let b = &s.base;
-        let vc = b.v + b.r * (b.omega.cross(&k.com[i]) + jp * s.qd);
-        let wl = k.rot[i].transpose() * (b.omega + jo * s.qd);
-        (vc, wl)
+    /// World velocity of the CoM of link `i` (0-based) and the link's angular velocity, world
+    /// axes: `v + W x C_i + sum_{j<=i} Z_j x (C_i - O_j) q_j'` and `W + sum_{j<=i} Z_j q_j'`,
+    /// `W = R omega` (the world-axes form of the body-frame Jacobians).
+    pub fn link_velocities(&self, s: &UamState, i: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let g = self.geom(&s.base.r, &s.q);
+        let (v, w) = self.link_vel(&g, s, i);
+        (sa::nv(v), sa::nv(w))
     }
 
-    /// Kinetic energy from the bodies' velocities (the energy form of the module docs) \[J\].
+    fn link_vel(&self, g: &Geom, s: &UamState, i: usize) -> (V, V) {
+        let mut w = mv(&g.r, sa::v(&s.base.omega));
+        let mut v = add(sa::v(&s.base.v), cross(w, g.c[i]));
+        for j in 0..=i {
+            v = add(v, scl(cross(g.z[j], sub(g.c[i], g.o[j])), s.qd[j]));
+            w = add(w, scl(g.z[j], s.qd[j]));
+        }
+        (v, w)
+    }
+
+    /// Kinetic energy summed over the bodies, `m v_c^2 / 2 + W^T I^w W / 2` (the energy form of
+    /// the module docs) \[J\].
     pub fn kinetic_energy(&self, s: &UamState) -> f64 {
-        let k = self.kinematics(&s.q);
+        let g = self.geom(&s.base.r, &s.q);
         let mut t = self.body.energy(&s.base);
         for i in 0..self.n {
-            let j = &self.joints[i];
-            let (vc, wl) = self.link_velocities(s, &k, i);
-            t += 0.5 * j.mass * vc.norm_squared() + 0.5 * wl.dot(&(j.inertia * wl));
+            let (v, w) = self.link_vel(&g, s, i);
+            t += 0.5 * self.links[i].mass * dot(v, v) + 0.5 * dot(w, mv(&g.iw[i], w));
         }
         t
     }
@@ -627,36 +803,39 @@ impl Uam {
 
     /// World position of the centre of mass of the whole system \[m\].
     pub fn center_of_mass(&self, s: &UamState) -> Vector3<f64> {
-        let k = self.kinematics(&s.q);
-        let mut x = s.base.p * self.body.mass();
+        let g = self.geom(&s.base.r, &s.q);
+        let mut x = Z;
         for i in 0..self.n {
-            x += (s.base.p + s.base.r * k.com[i]) * self.joints[i].mass;
+            x = add(x, scl(g.c[i], self.links[i].mass));
         }
-        x / self.total_mass()
+        s.base.p + sa::nv(x) / self.total_mass()
     }
 
     /// Total linear momentum, world \[kg m/s\].
     pub fn linear_momentum(&self, s: &UamState) -> Vector3<f64> {
-        let k = self.kinematics(&s.q);
-        let mut p = s.base.v * self.body.mass();
+        let g = self.geom(&s.base.r, &s.q);
+        let mut p = scl(sa::v(&s.base.v), self.body.mass());
         for i in 0..self.n {
-            p += self.link_velocities(s, &k, i).0 * self.joints[i].mass;
+            p = add(p, scl(self.link_vel(&g, s, i).0, self.links[i].mass));
         }
-        p
+        sa::nv(p)
     }
 
     /// Total angular momentum about the world origin, world axes \[kg m^2/s\].
     pub fn angular_momentum(&self, s: &UamState) -> Vector3<f64> {
-        let k = self.kinematics(&s.q);
+        let g = self.geom(&s.base.r, &s.q);
         let b = &s.base;
-        let mut l = b.p.cross(&b.v) * self.body.mass() + self.body.angular_momentum_world(b);
+        let pb = sa::v(&b.p);
+        let mut l = add(
+            scl(cross(pb, sa::v(&b.v)), self.body.mass()),
+            sa::v(&self.body.angular_momentum_world(b)),
+        );
         for i in 0..self.n {
-            let j = &self.joints[i];
-            let (vc, wl) = self.link_velocities(s, &k, i);
-            let x = b.p + b.r * k.com[i];
-            l += x.cross(&vc) * j.mass + b.r * k.rot[i] * (j.inertia * wl);
+            let (v, w) = self.link_vel(&g, s, i);
+            let x = add(pb, g.c[i]);
+            l = add(l, add(scl(cross(x, v), self.links[i].mass), mv(&g.iw[i], w)));
         }
-        l
+        sa::nv(l)
     }
 
     /// Input power `u^T nu` plus the end-effector wrench's power \[W\] (gravity excluded).
@@ -711,6 +890,45 @@ impl Uam {
     }
 }
 
+/// Solves `m x = b` for symmetric positive definite `m` (lower Cholesky factor, in place);
+/// `None` if a pivot is not positive.
+fn cholesky_solve(m: &[[f64; NU]; NU], b: &[f64; NU]) -> Option<[f64; NU]> {
+    let mut l = [[0.0; NU]; NU];
+    for i in 0..NU {
+        for j in 0..=i {
+            let mut s = m[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            if i == j {
+                if !(s > 0.0) {
+                    return None;
+                }
+                l[i][i] = s.sqrt();
+            } else {
+                l[i][j] = s / l[j][j];
+            }
+        }
+    }
+    let mut y = [0.0; NU];
+    for i in 0..NU {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [0.0; NU];
+    for i in (0..NU).rev() {
+        let mut s = y[i];
+        for k in i + 1..NU {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    Some(x)
+}
+
 /// The padded quasi-velocity `nu = (v, omega, q')` of a state with `n` joints.
 pub fn nu_of(s: &UamState, n: usize) -> VecNu {
     let mut x = VecNu::zeros();
@@ -721,3 +939,6 @@ pub fn nu_of(s: &UamState, n: usize) -> VecNu {
     }
     x
 }
+
+#[cfg(test)]
+mod tests;
