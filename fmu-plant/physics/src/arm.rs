@@ -173,14 +173,23 @@ impl ArmParams {
         }
         for (k, j) in self.joints.iter().enumerate() {
             let i = k + 1;
-            let finite = j.axis.iter().chain(j.offset.iter()).chain(j.com.iter()).chain(j.inertia.iter()).all(|x| x.is_finite())
+            let finite = j
+                .axis
+                .iter()
+                .chain(j.offset.iter())
+                .chain(j.com.iter())
+                .chain(j.inertia.iter())
+                .all(|x| x.is_finite())
                 && j.mass.is_finite();
             if !finite {
                 return Err(format!("joint {i}: non-finite parameter"));
             }
             let na = j.axis.norm();
             if (na - 1.0).abs() > 1e-9 {
-                return Err(format!("joint {i}: axis {:?} is not unit (norm {na:.12})", j.axis.as_slice()));
+                return Err(format!(
+                    "joint {i}: axis {:?} is not unit (norm {na:.12})",
+                    j.axis.as_slice()
+                ));
             }
             if j.mass < 0.0 {
                 return Err(format!("joint {i}: negative link mass {} kg", j.mass));
@@ -200,7 +209,7 @@ impl ArmParams {
                 ));
             }
             if let Some([lo, hi]) = j.limits
-                && !(lo < hi)
+                && lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less)
             {
                 return Err(format!("joint {i}: limits [{lo}, {hi}] rad need lower < upper"));
             }
@@ -335,7 +344,11 @@ mod sa {
     }
     #[inline]
     pub fn cross(a: V, b: V) -> V {
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
     }
     #[inline]
     pub fn dot(a: V, b: V) -> f64 {
@@ -635,10 +648,7 @@ impl Uam {
         let (f1, n1) = (f_next, n_next);
         let o1 = if n > 0 { g.o[0] } else { Z };
         let f = add(scl(a0, self.body.mass()), f1);
-        let nb = add(
-            add(mv(&g.jw, al0), cross(w0, mv(&g.jw, w0))),
-            add(n1, cross(o1, f1)),
-        );
+        let nb = add(add(mv(&g.jw, al0), cross(w0, mv(&g.jw, w0))), add(n1, cross(o1, f1)));
         let tau = mtv(&g.r, nb);
         u[..3].copy_from_slice(&f);
         u[3..6].copy_from_slice(&tau);
@@ -717,9 +727,9 @@ impl Uam {
         }
         for c in 6..NU {
             if c >= 6 + self.n || m[c][c] <= 0.0 {
-                for k in 0..NU {
-                    m[c][k] = 0.0;
-                    m[k][c] = 0.0;
+                m[c] = [0.0; NU];
+                for row in m.iter_mut() {
+                    row[c] = 0.0;
                 }
                 m[c][c] = 1.0;
                 rhs[c] = 0.0;
@@ -846,17 +856,18 @@ impl Uam {
     /// Advances `s` by `dt` \[s\] with RK4 on `(p, v, sigma, omega, q, q')`, the attitude through
     /// `R0 exp(hat(sigma))` as [`RigidBody::step`]; `input(t, stage_state)` gives the inputs at
     /// stage time offset `t in {0, dt/2, dt}`; gravity `g` \[m/s^2\] along `+e3`.
-    pub fn step(
-        &self,
-        s: &UamState,
-        dt: f64,
-        g: f64,
-        mut input: impl FnMut(f64, &UamState) -> UamInput,
-    ) -> UamState {
+    pub fn step(&self, s: &UamState, dt: f64, g: f64, mut input: impl FnMut(f64, &UamState) -> UamInput) -> UamState {
         let half = 0.5 * dt;
         let rate = |sigma: &Vector3<f64>, st: &UamState, u: &UamInput| -> [Vector3<f64>; 6] {
             let acc = self.forward_dynamics(st, u, g);
-            [st.base.v, acc.a, so3::dexp_inv(&(-sigma), &st.base.omega), acc.omega_dot, st.qd, acc.qdd]
+            [
+                st.base.v,
+                acc.a,
+                so3::dexp_inv(&(-sigma), &st.base.omega),
+                acc.omega_dot,
+                st.qd,
+                acc.qdd,
+            ]
         };
         let stage = |k: &[Vector3<f64>; 6], h: f64| -> UamState {
             UamState {
@@ -896,12 +907,9 @@ fn cholesky_solve(m: &[[f64; NU]; NU], b: &[f64; NU]) -> Option<[f64; NU]> {
     let mut l = [[0.0; NU]; NU];
     for i in 0..NU {
         for j in 0..=i {
-            let mut s = m[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
+            let s = m[i][j] - l[i][..j].iter().zip(&l[j][..j]).map(|(a, b)| a * b).sum::<f64>();
             if i == j {
-                if !(s > 0.0) {
+                if s.is_nan() || s <= 0.0 {
                     return None;
                 }
                 l[i][i] = s.sqrt();

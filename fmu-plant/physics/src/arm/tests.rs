@@ -57,7 +57,11 @@ fn arm(rng: &mut Rng, n: usize, massive: bool) -> ArmParams {
         .map(|i| {
             let mut j = Joint::massless(
                 rng.unit(),
-                if i == 0 { Vector3::new(0.02, -0.01, 0.1) + rng.vec(0.02) } else { rng.vec(0.25) },
+                if i == 0 {
+                    Vector3::new(0.02, -0.01, 0.1) + rng.vec(0.02)
+                } else {
+                    rng.vec(0.25)
+                },
             );
             if massive {
                 j.mass = rng.uniform(0.2, 0.8);
@@ -67,12 +71,20 @@ fn arm(rng: &mut Rng, n: usize, massive: bool) -> ArmParams {
             j
         })
         .collect();
-    ArmParams { joints, ee_offset: rng.vec(0.2) }
+    ArmParams {
+        joints,
+        ee_offset: rng.vec(0.2),
+    }
 }
 
 fn state(rng: &mut Rng) -> UamState {
     UamState {
-        base: RigidBodyState { p: rng.vec(5.0), v: rng.vec(2.0), r: rng.rotation(), omega: rng.vec(1.5) },
+        base: RigidBodyState {
+            p: rng.vec(5.0),
+            v: rng.vec(2.0),
+            r: rng.rotation(),
+            omega: rng.vec(1.5),
+        },
         q: rng.vec(3.0),
         qd: rng.vec(2.0),
     }
@@ -126,7 +138,10 @@ fn arm_validation_rejects_bad_parameters() {
     check(&|a| a.joints[1].axis *= 1.001, "not unit");
     check(&|a| a.joints[0].mass = -0.1, "negative link mass");
     check(&|a| a.joints[1].inertia[(0, 1)] += 1e-3, "not symmetric");
-    check(&|a| a.joints[1].inertia = Matrix3::from_diagonal(&Vector3::new(1e-3, -1e-4, 1e-3)), "not positive semidefinite");
+    check(
+        &|a| a.joints[1].inertia = Matrix3::from_diagonal(&Vector3::new(1e-3, -1e-4, 1e-3)),
+        "not positive semidefinite",
+    );
     check(&|a| a.joints[0].limits = Some([1.0, -1.0]), "lower < upper");
     check(&|a| a.joints[0].offset.x = f64::NAN, "non-finite");
     // Mass 0 and inertia 0 are allowed.
@@ -158,6 +173,85 @@ fn arm_mass_matrix_symmetric_positive_definite() {
     println!("M: worst relative asymmetry {worst_asym:.2e}, worst condition number {worst_cond:.2e}");
 }
 
+/// The seed's kinetic energy `K_b + sum K_li`, written independently of the model's hot path:
+/// nalgebra body-frame kinematics and Jacobians, link angular velocity in **link** axes,
+/// `K_li = m_i |v + R (omega x x_i + J_p q')|^2 / 2 + w_i^T I_i w_i / 2`,
+/// `w_i = R_i^T (omega + J_o q')`.
+fn seed_kinetic_energy(u: &Uam, s: &UamState) -> f64 {
+    let k = u.kinematics(&s.q);
+    let b = &s.base;
+    let mut t = 0.5 * u.body().mass() * b.v.norm_squared() + 0.5 * b.omega.dot(&(u.body().inertia() * b.omega));
+    for (i, j) in u.joints().iter().enumerate() {
+        let (jp, jo) = k.com_jacobian(i);
+        let vc = b.v + b.r * (b.omega.cross(&k.com[i]) + jp * s.qd);
+        let wl = k.rot[i].transpose() * (b.omega + jo * s.qd);
+        t += 0.5 * j.mass * vc.norm_squared() + 0.5 * wl.dot(&(j.inertia * wl));
+    }
+    t
+}
+
+#[test]
+fn arm_mass_matrix_equals_seed_blocks() {
+    // The seed's B(zeta) blocks in zeta' = (p', eta', q') (ZYX Euler eta, omega = Q(eta) eta',
+    // T_b = R Q the world angular-velocity map, p_bli = x_i, R_li = R_i, H_li = I_i), against
+    // T^T M T with T = diag(I, Q, I). (The seed's minus sign in omega_li is a slip; the blocks
+    // below are the seed's as printed, which use +R J_o.)
+    let mut rng = Rng(25);
+    let mut worst: f64 = 0.0;
+    for n in 1..=3 {
+        let u = uam(&mut rng, n, true);
+        for _ in 0..10 {
+            let s = state(&mut rng);
+            let r = s.base.r;
+            let eta = so3::euler_zyx_from_rotation(&r);
+            let q = crate::rpy::q(&eta);
+            let tb = r * q;
+            let k = u.kinematics(&s.q);
+            let d = 6 + n;
+            let mut b = DMatrix::<f64>::zeros(d, d);
+            let mut put = |i: usize, j: usize, m: &nalgebra::DMatrix<f64>| {
+                b.view_mut((i, j), (m.nrows(), m.ncols())).copy_from(m);
+            };
+            let dm = |m: &Matrix3<f64>, cols: usize| DMatrix::from_fn(3, cols, |i, j| m[(i, j)]);
+            let mt = u.total_mass();
+            let (mut b12, mut b13, mut b22, mut b23, mut b33) = (
+                Matrix3::zeros(),
+                Matrix3::zeros(),
+                q.transpose() * u.body().inertia() * q,
+                Matrix3::zeros(),
+                Matrix3::zeros(),
+            );
+            for (i, j) in u.joints().iter().enumerate() {
+                let (jp, jo) = k.com_jacobian(i);
+                let srp = so3::hat(&(r * k.com[i]));
+                let h = k.rot[i] * j.inertia * k.rot[i].transpose();
+                b12 -= srp * tb * j.mass;
+                b13 += r * jp * j.mass;
+                b22 += tb.transpose() * srp.transpose() * srp * tb * j.mass + q.transpose() * h * q;
+                b23 += q.transpose() * h * jo - tb.transpose() * srp.transpose() * r * jp * j.mass;
+                b33 += jp.transpose() * jp * j.mass + jo.transpose() * h * jo;
+            }
+            put(0, 0, &dm(&(Matrix3::identity() * mt), 3));
+            put(0, 3, &dm(&b12, 3));
+            put(3, 0, &dm(&b12.transpose(), 3));
+            put(0, 6, &dm(&b13, n));
+            put(6, 0, &dm(&b13, n).transpose());
+            put(3, 3, &dm(&b22, 3));
+            put(3, 6, &dm(&b23, n));
+            put(6, 3, &dm(&b23, n).transpose());
+            put(6, 6, &DMatrix::from_fn(n, n, |i, j| b33[(i, j)]));
+            let mut tm = DMatrix::<f64>::identity(d, d);
+            tm.view_mut((3, 3), (3, 3)).copy_from(&q);
+            let m = u.mass_matrix(&r, &s.q);
+            let bm = tm.transpose() * m * &tm;
+            let err = (&bm - &b).amax() / b.amax();
+            worst = worst.max(err);
+            assert!(err <= 1e-13, "T^T M T differs from the seed's B by {err:.3e} (n = {n})");
+        }
+    }
+    println!("seed B blocks vs T^T M T: worst {worst:.2e} relative");
+}
+
 #[test]
 fn arm_mass_matrix_equals_energy_form() {
     // Polarisation: M_jk = T(e_j + e_k) - T(e_j) - T(e_k) with T the kinetic energy summed over
@@ -169,7 +263,13 @@ fn arm_mass_matrix_equals_energy_form() {
         for _ in 0..10 {
             let s = state(&mut rng);
             let m = u.mass_matrix_padded(&s.base.r, &s.q);
-            let t = |nu: &VecNu| u.kinetic_energy(&with_nu(&s, nu));
+            let t = |nu: &VecNu| {
+                let sv = with_nu(&s, nu);
+                let te = seed_kinetic_energy(&u, &sv);
+                // The model's own (world-axes) kinetic energy agrees with the link-axes form.
+                assert!((u.kinetic_energy(&sv) - te).abs() <= 1e-14 * te.max(1.0));
+                te
+            };
             let d = 6 + n;
             let e = |k: usize| {
                 let mut x = VecNu::zeros();
@@ -178,10 +278,18 @@ fn arm_mass_matrix_equals_energy_form() {
             };
             for j in 0..d {
                 for k in 0..d {
-                    let mjk = if j == k { 2.0 * t(&e(j)) } else { t(&(e(j) + e(k))) - t(&e(j)) - t(&e(k)) };
+                    let mjk = if j == k {
+                        2.0 * t(&e(j))
+                    } else {
+                        t(&(e(j) + e(k))) - t(&e(j)) - t(&e(k))
+                    };
                     let err = (m[(j, k)] - mjk).abs() / m.amax();
                     worst = worst.max(err);
-                    assert!(err <= 1e-13, "M[{j},{k}] = {} vs energy form {mjk} (n = {n})", m[(j, k)]);
+                    assert!(
+                        err <= 1e-13,
+                        "M[{j},{k}] = {} vs energy form {mjk} (n = {n})",
+                        m[(j, k)]
+                    );
                 }
             }
             // And the quadratic form at the state's own velocity.
@@ -230,7 +338,9 @@ fn arm_jacobians_match_finite_differences() {
             let ((pp, rp), (pm, rm)) = (u.ee_pose(&sp), u.ee_pose(&sm));
             let ve_fd = (pp - pm) / (2.0 * h);
             let we_fd = so3::log(&(rp * rm.transpose())) / (2.0 * h);
-            let err = (ve.fixed_rows::<3>(0) - ve_fd).amax().max((ve.fixed_rows::<3>(3) - we_fd).amax());
+            let err = (ve.fixed_rows::<3>(0) - ve_fd)
+                .amax()
+                .max((ve.fixed_rows::<3>(3) - we_fd).amax());
             worst = worst.max(err);
             assert!(err <= 1e-8, "end effector {ve:?} vs {ve_fd:?} {we_fd:?}");
             // The end-effector pose agrees with the body-frame kinematics.
@@ -289,7 +399,10 @@ fn arm_bias_satisfies_power_identities() {
             smallest = smallest.min(lhs.abs() / scale);
             let du = (u.potential_energy(&sp, G) - u.potential_energy(&sm, G)) / (2.0 * h);
             let pg = nu.dot(&hg);
-            assert!((pg - du).abs() <= 1e-6 * (1.0 + du.abs()), "nu.h_g = {pg} vs dU/dt = {du}");
+            assert!(
+                (pg - du).abs() <= 1e-6 * (1.0 + du.abs()),
+                "nu.h_g = {pg} vs dU/dt = {du}"
+            );
         }
     }
     println!("power identity: worst error {worst:.2e}, smallest |nu.h_v| {smallest:.2e} (of |nu|^2 max|M|)");
@@ -323,7 +436,11 @@ fn arm_energy_conserved_without_gravity_and_inputs() {
 
 fn inputs(t: f64) -> UamInput {
     UamInput {
-        force_world: Vector3::new(2.0 * (1.3 * t).sin(), -1.5 * (0.7 * t).cos(), -14.0 + 3.0 * (2.1 * t).sin()),
+        force_world: Vector3::new(
+            2.0 * (1.3 * t).sin(),
+            -1.5 * (0.7 * t).cos(),
+            -14.0 + 3.0 * (2.1 * t).sin(),
+        ),
         torque_body: Vector3::new(0.05 * (1.9 * t).sin(), -0.04 * (1.1 * t).cos(), 0.03 * (0.5 * t).sin()),
         joint_torque: Vector3::new(0.3 * (2.3 * t).sin(), -0.2 * (1.7 * t).cos(), 0.1 * (3.1 * t).sin()),
         ee_force_world: Vector3::new(0.5 * (0.9 * t).cos(), 0.4 * (1.4 * t).sin(), -0.3),
@@ -400,7 +517,10 @@ fn arm_massless_reduces_to_rigid_body() {
             inp.ee_force_world = Vector3::zeros();
             inp.ee_moment_world = Vector3::zeros();
             let acc = u.forward_dynamics(&s, &inp, G);
-            let w = Wrench { force_world: inp.force_world + Vector3::new(0.0, 0.0, rb.mass() * G), torque_body: inp.torque_body };
+            let w = Wrench {
+                force_world: inp.force_world + Vector3::new(0.0, 0.0, rb.mass() * G),
+                torque_body: inp.torque_body,
+            };
             let a = rb.acceleration(&s.base, &w);
             let wd = rb.angular_acceleration(&s.base, &w);
             let err = (acc.a - a).amax().max((acc.omega_dot - wd).amax());
@@ -412,10 +532,21 @@ fn arm_massless_reduces_to_rigid_body() {
         let s0 = state(&mut rng);
         let (mut s, mut b) = (s0, s0.base);
         for _ in 0..200 {
-            s = u.step(&s, 1e-3, G, |_, _| UamInput { force_world: Vector3::new(0.5, 0.2, -10.0), torque_body: Vector3::new(0.01, 0.02, -0.01), ..Default::default() });
-            b = rb.step(&b, 1e-3, |_, _| Wrench { force_world: Vector3::new(0.5, 0.2, -10.0 + rb.mass() * G), torque_body: Vector3::new(0.01, 0.02, -0.01) });
+            s = u.step(&s, 1e-3, G, |_, _| UamInput {
+                force_world: Vector3::new(0.5, 0.2, -10.0),
+                torque_body: Vector3::new(0.01, 0.02, -0.01),
+                ..Default::default()
+            });
+            b = rb.step(&b, 1e-3, |_, _| Wrench {
+                force_world: Vector3::new(0.5, 0.2, -10.0 + rb.mass() * G),
+                torque_body: Vector3::new(0.01, 0.02, -0.01),
+            });
         }
-        let err = (s.base.p - b.p).amax().max((s.base.v - b.v).amax()).max((s.base.r - b.r).amax()).max((s.base.omega - b.omega).amax());
+        let err = (s.base.p - b.p)
+            .amax()
+            .max((s.base.v - b.v).amax())
+            .max((s.base.r - b.r).amax())
+            .max((s.base.omega - b.omega).amax());
         assert!(err <= 1e-12, "step differs by {err:.3e}");
     }
     println!("massless arm vs rigid body: worst {worst:.2e}");
@@ -452,7 +583,8 @@ fn arm_locked_equals_composite_rigid_body() {
             let mut mb = SMatrix::<f64, 6, 6>::zeros();
             mb.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mt));
             mb.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-r * so3::hat(&c) * mt));
-            mb.fixed_view_mut::<3, 3>(3, 0).copy_from(&(so3::hat(&c) * r.transpose() * mt));
+            mb.fixed_view_mut::<3, 3>(3, 0)
+                .copy_from(&(so3::hat(&c) * r.transpose() * mt));
             mb.fixed_view_mut::<3, 3>(3, 3).copy_from(&jp);
             let err = (m.fixed_view::<6, 6>(0, 0) - mb).amax() / mb.amax();
             worst = worst.max(err);
@@ -464,16 +596,30 @@ fn arm_locked_equals_composite_rigid_body() {
             let inp = inputs(k as f64 * 0.41);
             let f_tot = inp.force_world + e3() * (mt * G);
             let tau_cm = inp.torque_body - c.cross(&(r.transpose() * inp.force_world));
-            let w = Wrench { force_world: f_tot, torque_body: tau_cm };
+            let w = Wrench {
+                force_world: f_tot,
+                torque_body: tau_cm,
+            };
             let a_cm = comp.acceleration(&s.base, &w);
             let al = comp.angular_acceleration(&s.base, &w);
             let om = s.base.omega;
             let a_p = a_cm - r * (al.cross(&c) + om.cross(&om.cross(&c)));
-            let acc = UamAccel { a: a_p, omega_dot: al, qdd: Vector3::zeros() };
+            let acc = UamAccel {
+                a: a_p,
+                omega_dot: al,
+                qdd: Vector3::zeros(),
+            };
             let tau = u.inverse_dynamics(&s, &acc, G);
-            let base_err = (tau.fixed_rows::<3>(0) - inp.force_world).amax().max((tau.fixed_rows::<3>(3) - inp.torque_body).amax());
+            let base_err = (tau.fixed_rows::<3>(0) - inp.force_world)
+                .amax()
+                .max((tau.fixed_rows::<3>(3) - inp.torque_body).amax());
             assert!(base_err <= 1e-11, "RNEA base wrench off by {base_err:.3e}");
-            let held = UamInput { joint_torque: tau.fixed_rows::<3>(6).into_owned(), ee_force_world: Vector3::zeros(), ee_moment_world: Vector3::zeros(), ..inp };
+            let held = UamInput {
+                joint_torque: tau.fixed_rows::<3>(6).into_owned(),
+                ee_force_world: Vector3::zeros(),
+                ee_moment_world: Vector3::zeros(),
+                ..inp
+            };
             let fd = u.forward_dynamics(&s, &held, G);
             let fd_err = (fd.a - a_p).amax().max((fd.omega_dot - al).amax()).max(fd.qdd.amax());
             worst = worst.max(fd_err);
@@ -501,11 +647,16 @@ fn arm_reaction_wrench_drives_the_body_alone() {
                 force_world: inp.force_world + e3() * (rb.mass() * G) + re.force_world,
                 torque_body: inp.torque_body + re.torque_body,
             };
-            let err = (rb.acceleration(&s.base, &w) - acc.a).amax().max((rb.angular_acceleration(&s.base, &w) - acc.omega_dot).amax());
+            let err = (rb.acceleration(&s.base, &w) - acc.a)
+                .amax()
+                .max((rb.angular_acceleration(&s.base, &w) - acc.omega_dot).amax());
             worst = worst.max(err);
             assert!(err <= 1e-10, "body alone differs by {err:.3e}");
             // At rest, level, arm static and no end-effector wrench the reaction is the arm's weight.
-            let mut rest = UamState { base: RigidBodyState::at_rest(Vector3::zeros(), Matrix3::identity()), ..s };
+            let mut rest = UamState {
+                base: RigidBodyState::at_rest(Vector3::zeros(), Matrix3::identity()),
+                ..s
+            };
             rest.qd = Vector3::zeros();
             let still = UamAccel::default();
             let re0 = u.reaction_wrench(&rest, &still, G, &UamInput::default());
@@ -515,4 +666,3 @@ fn arm_reaction_wrench_drives_the_body_alone() {
     }
     println!("reaction wrench: worst {worst:.2e}");
 }
-
