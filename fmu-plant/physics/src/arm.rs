@@ -96,11 +96,45 @@
 //! `(p, v, sigma, omega, q, q')`; the new attitude is re-orthonormalised once. Joint limits are
 //! parameters only (validated, exposed); the dynamics here do not enforce them.
 //!
-//! ## Sizes and allocation
+//! ## Sizes, allocation and cost
 //!
 //! Joint vectors are `Vector3` (entries past `n` are ignored on input and 0 on output);
 //! `nu`-sized quantities are fixed 9-vectors / 9x9 matrices, `6 + n` of them used, the rest 0.
 //! Nothing on the stepping path allocates. [`Uam::mass_matrix`] returns the `(6+n)` square.
+//! The hot path (world-axes kinematics, RNEA, Cholesky) is written on plain `[f64; 3]` arrays:
+//! in the unoptimised test build one nalgebra RNEA pass took 260 us against 1.6 us now; a
+//! forward-dynamics call (`6 + n + 1` RNEA passes and a 9x9 Cholesky, `n = 3`) takes about
+//! 40 us there, so one RK4 step about 160 us (not measured in release builds).
+//!
+//! ## Tests (`src/arm/tests.rs`, random states from SplitMix64; measured worst values)
+//!
+//! * `M` symmetric (asymmetry 4e-17 of max|M|, tol 1e-14), positive definite (Cholesky, min
+//!   eigenvalue > 1e-6; condition number up to 1.2e3), n = 1, 2, 3, massive links.
+//! * `M` equals the energy form entry by entry by polarisation of the kinetic energy computed
+//!   independently (nalgebra body-frame kinematics, link-axes angular velocity): 2e-16, tol 1e-13;
+//!   and `T^T M T` equals the seed's printed blocks `B11..B33`: 7e-17, tol 1e-13.
+//! * Link-CoM and end-effector Jacobians against central differences of the kinematics along
+//!   the motion: 8e-10, tol 1e-8; `generalized_input` of an end-effector wrench is `J_e^T w_e`.
+//! * Power identities (quasi-velocity form of "B' - 2C skew"): `nu^T h_v = nu^T M' nu / 2` with
+//!   `M'` by central differences (step 1e-4 s): 2.5e-9 of `|nu|^2 max|M|`, tol 1e-7 (each side
+//!   at least 1.7e-4 of that scale); `nu^T h_g = U'`.
+//! * Energy, zero inputs, `g = 0`, 3 links, `dt` = 1 ms, 10 s: 1.0e-11 relative (tol 1e-9);
+//!   linear and angular momentum 6e-12, 1.0e-11 (tol 1e-9).
+//! * With gravity and all inputs (end-effector wrench included), 3 s: `|E - E0 - int P dt|` =
+//!   1.4e-5 J against a tolerance of 1.4e-4 J (twice the trapezoid error estimate
+//!   `dt^2/12 int |P''|` plus 1e-9 of the energy), for a work of 372 J.
+//! * Free fall, 3 s: linear momentum follows `m g e3 t` to 2e-15, angular momentum about the
+//!   centre of mass constant to 2e-12 (tol 1e-9).
+//! * Massless arm: `nu'` equals [`RigidBody::acceleration`] / `angular_acceleration` to 5e-15
+//!   (tol 1e-12), `q'' = 0`; 200 steps equal [`RigidBody::step`]'s to 1e-12.
+//! * Locked arm: the 6x6 base block of `M` is the composite body's (parallel-axis theorem) to
+//!   4e-14 relative; with the RNEA holding torques, forward dynamics gives `q'' = 0` and the
+//!   composite [`RigidBody`]'s accelerations; the RNEA base wrench of that motion is the applied one.
+//! * The reaction wrench drives the body alone ([`RigidBody`]) to the coupled accelerations: 2e-14.
+//!
+//! Each of 15 deliberate errors in the equations (signs of Coriolis, lever and gravity terms,
+//! dropped gyroscopic or centripetal terms, unrotated inertia or offset, wrong `dexp^{-1}`
+//! sign, reaction lever, end-effector torque, massless-joint handling) fails at least one test.
 
 use nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector3};
 
