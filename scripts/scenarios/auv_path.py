@@ -1,5 +1,5 @@
 """2-D path following in a Serret-Frenet frame of seed 003 sec. 3.2 (sf_path controller, crate
-sf-path-following) on the auv3 plant (formation-paper data set, the controller's model defaults),
+sf-path) on the auv3 plant (formation-paper data set, the controller's model defaults),
 with the path FMU integrating the path parameter at the controller's path speed U_p.
 
 Controller defaults: u_d = 0.5 m/s, k_tau = 1 1/s, k_n = 0.5 1/m (gain condition k_tau > U_d k_n),

@@ -1,5 +1,5 @@
 """3-D path following of a helix by the REMUS 100 with the RBF neural-network adaptive controller
-(seed 003 sec. 3.3; nn_path3d FMU, crate nn-path-following).
+(seed 003 sec. 3.3; nn_path3d FMU, crate nn-path3d).
 
 auv-path-helix-3d: the auv6 plant (REMUS 100, torpedo actuation, all defaults) follows a helix of
     radius 25 m descending 4 m per turn (climb 4/(2 pi) m/rad; curvature 0.0400 1/m, turning rate

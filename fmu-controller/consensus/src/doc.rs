@@ -11,7 +11,7 @@ pub const HTML: &str = r#"
 tau[6] the names of its inputs. Neighbours: nbr_varpi[k], nbr_varpi_dot[k], nbr_ok[k] (k = 1..8) and the virtual
 leader leader_varpi, leader_varpi_dot, leader_ok (the path FMU with constant U_p); the links (delay, sampling,
 loss, switching) are modelled by the master.</li>
-<li>The path is the shared guidance_path block (path_shape, path_origin[i], ...); w (varpi) is its parameter
+<li>The path is the shared path block (path_shape, path_origin[i], ...); w (varpi) is its parameter
 (arc length for lines, circles, helices).</li>
 </ul>
 <h2>Plant model (seed 003 sec. 4.2)</h2>

@@ -18,8 +18,8 @@
 //! `tau_r = (m22 - m11) u v + d33 r - w3_hat + m33 r_d' - k_z2 z2 - gamma^T M mu`, `z2 = r - r_d`;
 //! `b_hat' = Lambda^-1 R M mu`, `w3_hat' = z2 / sigma`.
 
-use guidance_path::Path;
 use nalgebra::{Matrix2, Vector2};
+use path::Path;
 
 /// `S = [[0, -1], [1, 0]]`.
 pub fn s_mat() -> Matrix2<f64> {

@@ -1,4 +1,4 @@
-//! # consensus-formation: the `consensus` FMU, seed 003 sec. 4.2
+//! # consensus: the `consensus` FMU, seed 003 sec. 4.2
 //!
 //! The per-vehicle controller of the consensus-based decentralised formation of underactuated
 //! AUVs (seed 003 sec. 4.2) for the `auv3` plant, NED horizontal plane, SI units:
@@ -25,8 +25,8 @@ pub mod law;
 mod vars;
 
 use fmu_export::{Ctx, Model, ModelError, ModelInfo, StateReader, StateWriter, Store, Variable, state::StateError};
-use guidance_path::Path;
 use nalgebra::Vector2;
+use path::Path;
 
 pub use vars::{K, vr};
 

@@ -343,7 +343,7 @@ fn finite_time_bound_closed_form() {
 
 #[test]
 fn reference_derivatives_match_finite_differences() {
-    let path = guidance_path::Path::new(guidance_path::Shape::Circle {
+    let path = path::Path::new(path::Shape::Circle {
         center: nalgebra::Vector3::new(1.0, -2.0, 0.0),
         radius: 15.0,
         phase0: 0.3,

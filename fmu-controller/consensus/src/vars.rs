@@ -2,7 +2,7 @@
 //! Value references are pinned here. Own-plant inputs carry the names of the `auv3` outputs,
 //! `tau[1]`, `tau[6]` the names of its inputs.
 
-use guidance_path::params::PathVrs;
+use path::params::PathVrs;
 
 /// Number of neighbour slots.
 pub const K: usize = 8;

@@ -1,4 +1,4 @@
-//! # nn-path-following: 3-D path following with RBF neural-network adaptive control (`nn_path3d` FMU)
+//! # nn-path3d: 3-D path following with RBF neural-network adaptive control (`nn_path3d` FMU)
 //!
 //! Seed 003 sec. 3.3 for the 6-DOF REMUS 100 (`auv6`, torpedo actuation) following the path of
 //! the `path` FMU (NED world, FRD body, ZYX Euler angles, SI units):

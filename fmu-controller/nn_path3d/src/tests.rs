@@ -4,8 +4,8 @@ use super::*;
 use auv6::Auv6;
 use fmu_export::local::Local;
 use fmu_export::{StateReader, StateWriter};
-use guidance_path::PathModel;
 use nalgebra::Vector3;
+use path::PathModel;
 
 /// Helix of the scenario: radius 25 m, 4 m descent per turn, clockwise seen from above,
 /// starting at (0, 0, 20) heading north.
@@ -61,7 +61,7 @@ impl Trace {
 }
 
 fn run(case: Case) -> Trace {
-    use guidance_path::vr as pv;
+    use path::vr as pv;
     let h = 0.05;
     let sg = if case.clockwise { 1.0 } else { -1.0 };
     let mut path = Local::<PathModel>::new(|s| {
@@ -224,7 +224,7 @@ fn speed_feed_forward_balances_thrust_and_drag() {
 /// (vehicle moved by v h + a h^2/2, path parameter by U_p h).
 #[test]
 fn serret_frenet_errors_and_rates_match_finite_differences() {
-    let path = guidance_path::Path::new(guidance_path::Shape::Helix {
+    let path = path::Path::new(path::Shape::Helix {
         center: Vector3::new(0.0, 25.0, 20.0),
         radius: RADIUS,
         climb: CLIMB,

@@ -1,4 +1,4 @@
-//! # sf-path-following: the 2-D Serret-Frenet path-following controller of the `sf_path` FMU
+//! # sf-path: the 2-D Serret-Frenet path-following controller of the `sf_path` FMU
 //!
 //! Seed 003 sec. 3.2 (backstepping in a Serret-Frenet frame for the underactuated 3-DOF
 //! vehicle, Y = 0): it reads the plant (`p[1]`, `p[2]`, `euler[3]`, `nu[1]`, `nu[2]`, `nu[6]`)

@@ -2,7 +2,7 @@
 
 use super::*;
 use fmu_export::local::{ClosedLoop, Local};
-use guidance_path::PathModel;
+use path::PathModel;
 
 type Loop = ClosedLoop<auv3::Auv3, PathModel, SfPath>;
 
@@ -18,8 +18,8 @@ fn closed_loop(p0: [f64; 4], shape: i32) -> Loop {
             s.real[U0 as usize] = p0[3];
         },
         |s| {
-            s.integer[guidance_path::vr::PATH.shape as usize] = shape;
-            s.real[guidance_path::vr::PATH.radius as usize] = 15.0;
+            s.integer[path::vr::PATH.shape as usize] = shape;
+            s.real[path::vr::PATH.radius as usize] = 15.0;
         },
         |_| {},
     )
@@ -30,7 +30,7 @@ fn closed_loop(p0: [f64; 4], shape: i32) -> Loop {
 
 /// The loop the ClosedLoop helper does not close: U_p from the controller to the path model.
 fn feed_path(l: &mut Loop) {
-    l.reference.store.real[guidance_path::vr::U_P as usize] = l.ctrl.real(vr::U_P);
+    l.reference.store.real[path::vr::U_P as usize] = l.ctrl.real(vr::U_P);
     l.reference.refresh();
 }
 
