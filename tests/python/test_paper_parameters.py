@@ -27,11 +27,9 @@ pp = importlib.util.module_from_spec(SPEC)
 sys.modules["paper_parameters"] = pp  # dataclasses look their module up
 SPEC.loader.exec_module(pp)
 
-# The 23 FMUs of the workspace (modelDescription/snapshots/ holds one file per FMU).
-FMUS = ["auv3", "auv5", "auv6", "consensus", "depth_heading", "exponential_ft", "figure_eight", "finite_time",
-        "geometric", "hierarchical", "hybrid_adaptive", "leader_follower", "line_tracking", "linear", "multirotor",
-        "nn_path3d", "passivity", "path", "reference", "sf_path", "tailsitter", "tailsitter_geometric",
-        "vanderpol", "wrench_estimator"]
+# The FMUs of the workspace: modelDescription/snapshots/ holds one file per FMU (a new model adds its
+# snapshot and its rows in docs/paper-parameters.sources, nothing here).
+FMUS = pp.all_fmus()
 
 
 
@@ -40,8 +38,13 @@ def rows():
     return pp.ordered(pp.read_sources())
 
 
-def test_the_snapshots_are_the_23_fmus() -> None:
-    assert pp.all_fmus() == FMUS
+def test_the_snapshots_are_the_packed_fmus() -> None:
+    """Every packed FMU has an interface snapshot (so a row per parameter here) and every snapshot a
+    packed FMU: the audit covers exactly what scripts/build-fmus ships."""
+    dist = REPO_ROOT / "dist" / "fmu"
+    assert dist.is_dir(), f"{dist} is missing: run scripts/build-fmus"
+    assert sorted(p.stem for p in dist.glob("*.fmu")) == FMUS
+    assert len(FMUS) >= 25
 
 
 def test_every_fmu_parameter_has_exactly_one_row(rows) -> None:
