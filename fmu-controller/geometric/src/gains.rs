@@ -29,14 +29,8 @@
 
 use nalgebra::{Matrix3, SymmetricEigen};
 
-/// Severity of a finding.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Level {
-    /// Logged in `logEvents`.
-    Info,
-    /// Logged as a warning (the call returns `fmi2Warning`).
-    Warning,
-}
+/// Severity of a finding: the one of the multirotor-controller toolkit.
+pub use multirotor::signals::gains::Level;
 
 /// Eigenvalues `(min, max)` of a symmetric positive definite inertia, or why not.
 pub fn inertia_bounds(j: &Matrix3<f64>) -> Result<(f64, f64), String> {

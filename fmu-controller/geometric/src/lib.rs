@@ -167,12 +167,7 @@ impl Model for Geometric {
             e_x0: out.e_x.norm(),
             b: p.m * (p.g + s.real[vr::ACCEL_BOUND as usize]),
         };
-        for (level, msg) in cond.findings() {
-            match level {
-                gains::Level::Warning => ctx.warn(&msg),
-                gains::Level::Info => ctx.info(&msg),
-            }
-        }
+        multirotor::signals::gains::log(ctx, cond.findings());
         if out.cmd.degenerate.force || out.cmd.degenerate.heading {
             ctx.info(&format!(
                 "initial command is degenerate ({:?}): fallback axes are used (see the documentation)",
