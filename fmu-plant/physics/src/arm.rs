@@ -101,10 +101,10 @@
 //! Joint vectors are `Vector3` (entries past `n` are ignored on input and 0 on output);
 //! `nu`-sized quantities are fixed 9-vectors / 9x9 matrices, `6 + n` of them used, the rest 0.
 //! Nothing on the stepping path allocates. [`Uam::mass_matrix`] returns the `(6+n)` square.
-//! The hot path (world-axes kinematics, RNEA, Cholesky) is written on plain `[f64; 3]` arrays:
-//! in the unoptimised test build one nalgebra RNEA pass took 260 us against 1.6 us now; a
-//! forward-dynamics call (`6 + n + 1` RNEA passes and a 9x9 Cholesky, `n = 3`) takes about
-//! 40 us there, so one RK4 step about 160 us (not measured in release builds).
+//! The hot path (world-axes kinematics, RNEA, Cholesky) is written on plain `[f64; 3]` arrays,
+//! which kept the unoptimised test build fast enough for the tests below; a forward-dynamics
+//! call is `6 + n + 1` RNEA passes and a 9x9 Cholesky. Its cost in a release build is not
+//! measured yet (a benchmark belongs with the `uam` FMU).
 //!
 //! ## Tests (`src/arm/tests.rs`, random states from SplitMix64; measured worst values)
 //!
